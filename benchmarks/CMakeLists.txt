@@ -1,0 +1,20 @@
+# Google Benchmark executables (speed goals live here, not in tests).
+find_package(benchmark REQUIRED)
+# sinkhole_add_benchmark(<exe-name> SOURCES ...)
+function(sinkhole_add_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE sinkhole::sinkhole sinkhole_project_options
+                        benchmark::benchmark ${B_LIBS})
+endfunction()
+
+file(GLOB bench_cmake ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(f ${bench_cmake})
+  include(${f})
+endforeach()
+file(GLOB bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${bench_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

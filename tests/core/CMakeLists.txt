@@ -1,0 +1,12 @@
+sinkhole_add_test(core_units SOURCES test_units.cpp LABELS unit)
+
+# Compile-fail check: the same source builds without SINKHOLE_COMPILE_FAIL (control) and must
+# fail to build with it (a length where a velocity is expected).
+add_executable(compile_fail_control compile_fail_length_as_velocity.cpp)
+target_link_libraries(compile_fail_control PRIVATE sinkhole::sinkhole)
+add_executable(compile_fail_length_as_velocity EXCLUDE_FROM_ALL compile_fail_length_as_velocity.cpp)
+target_link_libraries(compile_fail_length_as_velocity PRIVATE sinkhole::sinkhole)
+target_compile_definitions(compile_fail_length_as_velocity PRIVATE SINKHOLE_COMPILE_FAIL)
+add_test(NAME units_length_as_velocity_does_not_compile
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_fail_length_as_velocity)
+set_tests_properties(units_length_as_velocity_does_not_compile PROPERTIES WILL_FAIL TRUE LABELS unit)

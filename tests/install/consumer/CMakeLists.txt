@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.20)
+project(sinkhole_consumer LANGUAGES CXX)
+find_package(sinkhole REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE sinkhole::sinkhole)
