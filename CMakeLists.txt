@@ -51,10 +51,12 @@ install(FILES ${PROJECT_BINARY_DIR}/sinkholeConfig.cmake
 
 if(SINKHOLE_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
 endif()
 if(SINKHOLE_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(SINKHOLE_BUILD_TESTS)
+  add_subdirectory(tests)
 endif()
 if(SINKHOLE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

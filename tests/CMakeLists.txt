@@ -21,7 +21,7 @@ function(sinkhole_add_test name)
 endfunction()
 
 # Each module owns its folder; a folder joins the build when it has a CMakeLists.txt.
-foreach(module core analytical dem darcy coupling scene io stability inputs accuracy install)
+foreach(module core calc analytical dem darcy coupling scene io stability inputs accuracy install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

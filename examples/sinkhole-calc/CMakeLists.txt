@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+file(GLOB calc_commands ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(sinkhole-calc main.cpp ${calc_commands})
+target_link_libraries(sinkhole-calc PRIVATE sinkhole_example_options CLI11::CLI11)
+target_compile_definitions(sinkhole-calc PRIVATE SINKHOLE_VERSION="${PROJECT_VERSION}")
