@@ -153,6 +153,8 @@ private:
       Parsed f = factor();
       if (divide) { r.si_value /= f.si_value; r.dimension = r.dimension * f.dimension.pow(-1); }
       else { r.si_value *= f.si_value; r.dimension = r.dimension * f.dimension; }
+      for (int e : r.dimension.exponent)
+        if (e < -64 || e > 64) fail("a unit exponent is out of range (-64 to 64)");
       first = false;
     }
   }
@@ -173,9 +175,10 @@ private:
     if (!at_end() && s_[pos_] == '^') {
       ++pos_;
       int p = 0;
-      auto [ptr, ec] = std::from_chars(s_.data() + pos_ + (s_[pos_] == '+' ? 1 : 0),
+      auto [ptr, ec] = std::from_chars(s_.data() + pos_ + (!at_end() && s_[pos_] == '+' ? 1 : 0),
                                        s_.data() + s_.size(), p);
       if (ec != std::errc{}) fail("an integer exponent must follow '^'");
+      if (p < -64 || p > 64) fail("the exponent " + std::to_string(p) + " is out of range (-64 to 64)");
       pos_ = static_cast<std::size_t>(ptr - s_.data());
       base.si_value = std::pow(base.si_value, p);
       base.dimension = base.dimension.pow(p);
