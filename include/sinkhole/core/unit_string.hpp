@@ -126,6 +126,7 @@ public:
 private:
   std::string_view s_, whole_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 
   [[noreturn]] void fail(const std::string& why) const {
     throw Error("cannot read quantity '" + std::string(whole_) + "': " + why);
@@ -163,7 +164,9 @@ private:
     Parsed base;
     if (!at_end() && s_[pos_] == '(') {
       ++pos_;
+      if (++depth_ > 16) fail("parentheses nested deeper than 16 levels");
       base = product();
+      --depth_;
       if (at_end() || s_[pos_] != ')') fail("missing ')'");
       ++pos_;
     } else if (!at_end() && s_[pos_] == '1') {
