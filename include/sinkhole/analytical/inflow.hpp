@@ -55,7 +55,8 @@ inline units::flow_per_width inflow_2d_exact(const SlotInflow2D& in) {
   const auto g = detail::slot_geometry(in);
   require(g.r_open < g.h, "r' = D/(2 pi) = " + detail::number_text(g.r_open) + " m must be < h_s - r = " +
                               detail::number_text(g.h) + " m (Eq. 2.1)");
-  const double a = g.h - std::sqrt(g.h * g.h - g.r_open * g.r_open);
+  // a = h - sqrt(h^2 - r'^2), written without the cancellation for small r'/h.
+  const double a = g.r_open * g.r_open / (g.h + std::sqrt(g.h * g.h - g.r_open * g.r_open));
   const double r2 = g.r_open * g.r_open, a2 = a * a;
   const double hw_minus_hs = in.water_level_above_pipe_centre.value() - in.sand_height_above_pipe_centre.value();
   const double q = 2.0 * constants::pi * g.k / std::acosh(g.h / g.r_open) * (g.h * (r2 - a2) / (r2 + a2) + hw_minus_hs);
