@@ -32,7 +32,7 @@ inline double stokes_fall_time_exact(double P) {
 /// Dimensionless fall time tau = k_s t0 by the Taylor form (Eq. 7.11): sqrt(2 P).
 inline double stokes_fall_time_taylor(double P) {
   require(std::isfinite(P) && P >= 0.0, "stokes: P = k_s s0 / v_f must be finite and >= 0");
-  return std::sqrt(2.0 * P);
+  return std::sqrt(2.0) * std::sqrt(P);  // not sqrt(2 P): 2 P overflows for P > DBL_MAX / 2
 }
 
 /// Stokes relaxation rate k_s = 18 mu / (rho_s d^2) = 3 pi mu d / m (Eq. 7.3), 1/s.
