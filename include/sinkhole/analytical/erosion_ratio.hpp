@@ -39,7 +39,7 @@ inline ErosionRatio erosion_ratio(units::length defect_size, units::length grain
   if (jammed) return {x, 0.0, true, false};
   const bool beyond = x > erosion_ratio_fit_max;
   require(!beyond || extrapolation == Extrapolation::allow,
-          "D/d_p = " + detail::number_text(x) + " must be <= 53.6, the fit range of Eq. 3.1 (allow extrapolation to go beyond)");
+          "D/d_p = " + detail::number_text(x) + " must be <= 53.6, the fit range of Eq. 3.1");
   return {x, erosion_ratio_coefficient * std::log(x), false, beyond};
 }
 
