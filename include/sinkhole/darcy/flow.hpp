@@ -152,7 +152,7 @@ public:
   /// Head gradient grad(phi) per cell (1/1: dimensionless), native and Cartesian components.
   NativeField head_gradient_native() const {
     NativeField g;
-    darcy::head_gradient_native(fields_, cell_velocity_native(), g);
+    darcy::head_gradient_native<dim>(fields_, cell_velocity_native(), g);
     return g;
   }
   void head_gradient(std::vector<Vector>& g) const { to_cartesian_vectors(*grid_, head_gradient_native(), g); }

@@ -53,6 +53,42 @@ inline std::vector<double> graded_edges(double lo, double hi, int n, double rati
   return e;
 }
 
+/// Edges on [lo, hi] with uniform cells of width about h in [fine_lo, fine_hi] (the count is
+/// rounded up so that they fit exactly) and cells growing geometrically by `ratio` (>= 1) from
+/// there out to lo and hi. For grids fine near a defect.
+inline std::vector<double> refined_edges(double lo, double hi, double fine_lo, double fine_hi, double h,
+                                         double ratio) {
+  require(hi > lo, "refined_edges: hi must exceed lo");
+  require(h > 0 && ratio >= 1.0, "refined_edges: need h > 0 and ratio >= 1");
+  fine_lo = std::max(lo, fine_lo);
+  fine_hi = std::min(hi, fine_hi);
+  require(fine_hi > fine_lo, "refined_edges: the fine interval must overlap [lo, hi]");
+  const int nf = std::max(1, static_cast<int>(std::ceil((fine_hi - fine_lo) / h - 1e-9)));
+  const double hf = (fine_hi - fine_lo) / nf;
+  std::vector<double> left, e;
+  for (double x = fine_lo, w = hf; x > lo;) {
+    w *= ratio;
+    if (x - 1.5 * w <= lo) {
+      left.push_back(lo);
+      break;
+    }
+    x -= w;
+    left.push_back(x);
+  }
+  e.assign(left.rbegin(), left.rend());
+  for (int i = 0; i <= nf; ++i) e.push_back(i == nf ? fine_hi : fine_lo + hf * i);
+  for (double x = fine_hi, w = hf; x < hi;) {
+    w *= ratio;
+    if (x + 1.5 * w >= hi) {
+      e.push_back(hi);
+      break;
+    }
+    x += w;
+    e.push_back(x);
+  }
+  return e;
+}
+
 template <class Coord>
 class Grid {
 public:

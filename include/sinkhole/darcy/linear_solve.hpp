@@ -10,6 +10,7 @@
 #include <Eigen/SparseCore>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -49,12 +50,25 @@ struct SolveReport {
   double seconds = 0.0;            // setup + iterations
   std::size_t unknowns = 0;
   std::string summary() const {
-    return std::string(to_string(solver)) + ": " + std::to_string(iterations) + " iterations, relative residual " +
-           std::to_string(relative_residual) + " (tolerance " + std::to_string(tolerance) + ")";
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s: %d iterations, relative residual %.3g (tolerance %.3g)%s", to_string(solver),
+                  iterations, relative_residual, tolerance, converged ? "" : ", NOT converged");
+    return buf;
   }
 };
 
 namespace detail {
+/// The residual norm reachable in floating point: ~1e-14 ||diag * x|| (the size of the terms
+/// that cancel in b - A x). A tolerance below it (e.g. when ||b|| is tiny because the heads sit
+/// behind a 1e-8 m/s clay) is met once the residual reaches this floor.
+template <int Dim>
+double roundoff_floor(const StencilSystem<Dim>& s, const std::vector<double>& x) {
+  double d = 0.0;
+  for (std::size_t c = 0; c < s.size; ++c)
+    if (s.active[c]) d += (s.diag[c] * x[c]) * (s.diag[c] * x[c]);
+  return 1e-14 * std::sqrt(d);
+}
+
 template <int Dim>
 double active_dot(const StencilSystem<Dim>& s, const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0.0;
@@ -88,7 +102,7 @@ SolveReport solve_linear(const StencilSystem<Dim>& sys, std::vector<double>& x, 
   if (bnorm == 0.0) bnorm = 1.0;  // homogeneous problem: absolute residual
   double rnorm = std::sqrt(detail::active_dot(sys, r, r));
   rep.initial_residual = rnorm / bnorm;
-  const double target = opt.tolerance * bnorm;
+  double target = std::max(opt.tolerance * bnorm, detail::roundoff_floor(sys, x));
 
   if (unknowns == 0 || rnorm <= target) {
     rep.converged = true;
@@ -107,43 +121,50 @@ SolveReport solve_linear(const StencilSystem<Dim>& sys, std::vector<double>& x, 
         rnorm = std::sqrt(detail::active_dot(sys, r, r));
         ++rep.iterations;
         require(std::isfinite(rnorm), "darcy multigrid: the residual became non-finite");
+        target = std::max(opt.tolerance * bnorm, detail::roundoff_floor(sys, x));
       }
     } else {
-      mg.precondition(r.data(), z.data());
-      for (std::size_t c = 0; c < N; ++c) z[c] = sys.active[c] ? z[c] : 0.0;
-      p = z;
-      double rz = detail::active_dot(sys, r, z);
-      while (rep.iterations < opt.max_iterations && rnorm > target) {
-        sys.apply(p.data(), q.data());
-        for (std::size_t c = 0; c < N; ++c)
-          if (!sys.active[c]) q[c] = 0.0;
-        const double pq = detail::active_dot(sys, p, q);
-        require(pq > 0.0 && std::isfinite(pq), "darcy CG: the operator is not positive definite (no head boundary?)");
-        const double alpha = rz / pq;
-        double rr = 0.0;
-        for (std::size_t c = 0; c < N; ++c) {
-          if (!sys.active[c]) continue;
-          x[c] += alpha * p[c];
-          r[c] -= alpha * q[c];
-          rr += r[c] * r[c];
-        }
-        rnorm = std::sqrt(rr);
-        ++rep.iterations;
-        if (rnorm <= target) break;
+      // PCG; restarted from the true residual if the recursive one drifted below the target
+      for (int restart = 0; restart < 4 && rnorm > target && rep.iterations < opt.max_iterations; ++restart) {
         mg.precondition(r.data(), z.data());
-        const double rz_new = detail::active_dot(sys, r, z);
-        const double beta = rz_new / rz;
-        rz = rz_new;
-        for (std::size_t c = 0; c < N; ++c) p[c] = sys.active[c] ? z[c] + beta * p[c] : 0.0;
+        for (std::size_t c = 0; c < N; ++c) z[c] = sys.active[c] ? z[c] : 0.0;
+        p = z;
+        double rz = detail::active_dot(sys, r, z);
+        while (rep.iterations < opt.max_iterations && rnorm > target) {
+          sys.apply(p.data(), q.data());
+          for (std::size_t c = 0; c < N; ++c)
+            if (!sys.active[c]) q[c] = 0.0;
+          const double pq = detail::active_dot(sys, p, q);
+          require(pq > 0.0 && std::isfinite(pq), "darcy CG: the operator is not positive definite (no head boundary?)");
+          const double alpha = rz / pq;
+          double rr = 0.0;
+          for (std::size_t c = 0; c < N; ++c) {
+            if (!sys.active[c]) continue;
+            x[c] += alpha * p[c];
+            r[c] -= alpha * q[c];
+            rr += r[c] * r[c];
+          }
+          rnorm = std::sqrt(rr);
+          ++rep.iterations;
+          if (rep.iterations % 8 == 0) target = std::max(opt.tolerance * bnorm, detail::roundoff_floor(sys, x));
+          if (rnorm <= target) break;
+          mg.precondition(r.data(), z.data());
+          const double rz_new = detail::active_dot(sys, r, z);
+          const double beta = rz_new / rz;
+          rz = rz_new;
+          for (std::size_t c = 0; c < N; ++c) p[c] = sys.active[c] ? z[c] + beta * p[c] : 0.0;
+        }
+        // the true residual
+        sys.residual(x.data(), sys.rhs.data(), r.data());
+        for (std::size_t c = 0; c < N; ++c)
+          if (!sys.active[c]) r[c] = 0.0;
+        rnorm = std::sqrt(detail::active_dot(sys, r, r));
+        target = std::max(opt.tolerance * bnorm, detail::roundoff_floor(sys, x));
       }
-      // true residual (guards against drift of the recursive one)
-      sys.residual(x.data(), sys.rhs.data(), r.data());
-      for (std::size_t c = 0; c < N; ++c)
-        if (!sys.active[c]) r[c] = 0.0;
-      rnorm = std::sqrt(detail::active_dot(sys, r, r));
     }
     rep.relative_residual = rnorm / bnorm;
-    rep.converged = rnorm <= target * 1.0000001 || rep.relative_residual <= opt.tolerance * 10.0;
+    target = std::max(opt.tolerance * bnorm, detail::roundoff_floor(sys, x));
+    rep.converged = rnorm <= 10.0 * target;
   } else {
     // Eigen baseline on the reduced system of active unknowns.
     std::vector<int> map(N, -1);
@@ -179,33 +200,37 @@ SolveReport solve_linear(const StencilSystem<Dim>& sys, std::vector<double>& x, 
     }
     Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(cells.size()), static_cast<Eigen::Index>(cells.size()));
     A.setFromTriplets(trip.begin(), trip.end());
-    Eigen::VectorXd sol;
-    int iters = 0;
+    // Eigen's CG stops on its recursive residual: restart from the solution while our true
+    // residual (or the round-off floor) is not met.
+    auto run = [&](auto& cg) {
+      cg.setTolerance(opt.tolerance);
+      cg.setMaxIterations(opt.max_iterations);
+      cg.compute(A);
+      require(cg.info() == Eigen::Success, "darcy CG: preconditioner set-up failed");
+      Eigen::VectorXd sol = x0;
+      for (int restart = 0; restart < 4; ++restart) {
+        sol = cg.solveWithGuess(b, sol);
+        rep.iterations += static_cast<int>(cg.iterations());
+        for (std::size_t u = 0; u < cells.size(); ++u) x[cells[u]] = sol[static_cast<Eigen::Index>(u)];
+        sys.residual(x.data(), sys.rhs.data(), r.data());
+        for (std::size_t c = 0; c < N; ++c)
+          if (!sys.active[c]) r[c] = 0.0;
+        rnorm = std::sqrt(detail::active_dot(sys, r, r));
+        if (rnorm <= std::max(opt.tolerance * bnorm, detail::roundoff_floor(sys, x)) ||
+            rep.iterations >= opt.max_iterations)
+          break;
+      }
+    };
     if (opt.solver == LinearSolver::cg_ichol) {
       Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                                Eigen::IncompleteCholesky<double>> cg;
-      cg.setTolerance(opt.tolerance);
-      cg.setMaxIterations(opt.max_iterations);
-      cg.compute(A);
-      require(cg.info() == Eigen::Success, "darcy CG: incomplete Cholesky factorisation failed");
-      sol = cg.solveWithGuess(b, x0);
-      iters = static_cast<int>(cg.iterations());
+      run(cg);
     } else {
       Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
-      cg.setTolerance(opt.tolerance);
-      cg.setMaxIterations(opt.max_iterations);
-      cg.compute(A);
-      sol = cg.solveWithGuess(b, x0);
-      iters = static_cast<int>(cg.iterations());
+      run(cg);
     }
-    for (std::size_t u = 0; u < cells.size(); ++u) x[cells[u]] = sol[static_cast<Eigen::Index>(u)];
-    rep.iterations = iters;
-    sys.residual(x.data(), sys.rhs.data(), r.data());
-    for (std::size_t c = 0; c < N; ++c)
-      if (!sys.active[c]) r[c] = 0.0;
-    rnorm = std::sqrt(detail::active_dot(sys, r, r));
     rep.relative_residual = rnorm / bnorm;
-    rep.converged = rep.relative_residual <= opt.tolerance * 10.0;
+    rep.converged = rnorm <= 10.0 * std::max(opt.tolerance * bnorm, detail::roundoff_floor(sys, x));
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!rep.converged && opt.throw_on_failure)

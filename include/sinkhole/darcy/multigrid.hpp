@@ -26,6 +26,10 @@ public:
   struct Options {
     int smoothing = 2;             // red-black sweeps before and after the coarse correction
     std::size_t coarsest_cells = 400;
+    /// A level whose cells couple more than this much more strongly along one axis than along
+    /// another (stretched cells of a graded grid, anisotropic k) is smoothed with alternating
+    /// zebra line Gauss-Seidel instead of point red-black.
+    double line_anisotropy = 8.0;
   };
 
   Multigrid() = default;
@@ -48,6 +52,7 @@ public:
       levels_.push_back(std::move(C));
     }
     for (auto& L : levels_) {
+      L.line = anisotropy(L.op) > opt_.line_anisotropy;
       L.x.assign(L.op.size, 0.0);
       L.b.assign(L.op.size, 0.0);
       L.r.assign(L.op.size, 0.0);
@@ -56,6 +61,7 @@ public:
   }
 
   std::size_t levels() const { return levels_.size(); }
+  bool line_smoothing(std::size_t level) const { return levels_.at(level).line; }
 
   /// z = M^{-1} r: one V-cycle from a zero initial guess (symmetric).
   void precondition(const double* r, double* z) {
@@ -68,6 +74,7 @@ public:
 
 private:
   struct Level {
+    bool line = false;  // line smoother on this level
     StencilSystem<Dim> op;
     std::vector<std::size_t> parent;  // fine cell -> coarse cell of the next level
     std::vector<double> x, b, r;
@@ -201,6 +208,109 @@ private:
     });
   }
 
+  /// max over cells of (strongest axis coupling / weakest axis coupling).
+  static double anisotropy(const StencilSystem<Dim>& op) {
+    double worst = 1.0;
+    std::array<int, Dim> i{};
+    for (std::size_t c = 0; c < op.size; ++c) {
+      if (op.active[c]) {
+        double lo = 0.0, hi = 0.0;
+        bool first = true;
+        for (int a = 0; a < Dim; ++a) {
+          if (op.n[a] < 2) continue;
+          double s = op.t[a][c] + (i[a] > 0 ? op.t[a][c - op.stride[a]] : 0.0);
+          if (i[a] == 0 || i[a] + 1 == op.n[a]) s *= 2.0;  // one-sided at a boundary
+          if (first) lo = hi = s, first = false;
+          else lo = std::min(lo, s), hi = std::max(hi, s);
+        }
+        if (lo > 0.0) worst = std::max(worst, hi / lo);
+      }
+      for (int a = 0; a < Dim; ++a) {
+        if (++i[a] < op.n[a]) break;
+        i[a] = 0;
+      }
+    }
+    return worst;
+  }
+
+  // Zebra line Gauss-Seidel: solves exactly (Thomas algorithm) along every line of axis `ax`
+  // whose other indices have parity `colour`.
+  void smooth_lines(const StencilSystem<Dim>& op, const double* b, double* x, int ax, int colour) {
+    const int n = op.n[ax];
+    const std::size_t st = op.stride[ax];
+    cp_.resize(static_cast<std::size_t>(n));
+    dp_.resize(static_cast<std::size_t>(n));
+    std::array<int, Dim> i{};  // index of the line start (i[ax] = 0)
+    const std::size_t lines = op.size / static_cast<std::size_t>(n);
+    for (std::size_t l = 0; l < lines; ++l) {
+      int par = 0;
+      std::size_t c0 = 0;
+      for (int a = 0; a < Dim; ++a) {
+        c0 += static_cast<std::size_t>(i[a]) * op.stride[a];
+        if (a != ax) par += i[a];
+      }
+      if (par % 2 == colour) {
+        // forward sweep
+        double prev_c = 0.0, prev_d = 0.0;
+        for (int k = 0; k < n; ++k) {
+          const std::size_t c = c0 + static_cast<std::size_t>(k) * st;
+          double rhs = b[c], lower = 0.0, upper = 0.0, diag = op.diag[c];
+          if (op.active[c]) {
+            for (int a = 0; a < Dim; ++a) {
+              if (a == ax) continue;
+              const std::size_t sa = op.stride[a];
+              if (i[a] > 0) rhs += op.t[a][c - sa] * x[c - sa];
+              if (i[a] + 1 < op.n[a]) rhs += op.t[a][c] * x[c + sa];
+            }
+            if (k > 0) lower = -op.t[ax][c - st];
+            if (k + 1 < n) upper = -op.t[ax][c];
+          }
+          const double denom = diag - lower * prev_c;
+          prev_c = upper / denom;
+          prev_d = (rhs - lower * prev_d) / denom;
+          cp_[static_cast<std::size_t>(k)] = prev_c;
+          dp_[static_cast<std::size_t>(k)] = prev_d;
+        }
+        double next = 0.0;
+        for (int k = n - 1; k >= 0; --k) {
+          const std::size_t c = c0 + static_cast<std::size_t>(k) * st;
+          next = dp_[static_cast<std::size_t>(k)] - cp_[static_cast<std::size_t>(k)] * next;
+          x[c] = next;
+        }
+      }
+      for (int a = 0; a < Dim; ++a) {  // odometer over the other axes
+        if (a == ax) continue;
+        if (++i[a] < op.n[a]) break;
+        i[a] = 0;
+      }
+    }
+  }
+
+  void smooth(Level& L, bool forward) {
+    if (!L.line) {
+      for (int s = 0; s < opt_.smoothing; ++s) {
+        smooth_colour(L.op, L.b.data(), L.x.data(), forward ? 0 : 1);
+        smooth_colour(L.op, L.b.data(), L.x.data(), forward ? 1 : 0);
+      }
+      return;
+    }
+    for (int s = 0; s < opt_.smoothing; ++s) {
+      if (forward) {
+        for (int a = 0; a < Dim; ++a)
+          if (L.op.n[a] >= 2) {
+            smooth_lines(L.op, L.b.data(), L.x.data(), a, 0);
+            smooth_lines(L.op, L.b.data(), L.x.data(), a, 1);
+          }
+      } else {
+        for (int a = Dim - 1; a >= 0; --a)
+          if (L.op.n[a] >= 2) {
+            smooth_lines(L.op, L.b.data(), L.x.data(), a, 1);
+            smooth_lines(L.op, L.b.data(), L.x.data(), a, 0);
+          }
+      }
+    }
+  }
+
   void vcycle(std::size_t l) {
     Level& L = levels_[l];
     if (l + 1 == levels_.size()) {
@@ -211,10 +321,7 @@ private:
         if (!L.op.active[c]) L.x[c] = (l == 0) ? L.b[c] : 0.0;
       return;
     }
-    for (int s = 0; s < opt_.smoothing; ++s) {
-      smooth_colour(L.op, L.b.data(), L.x.data(), 0);
-      smooth_colour(L.op, L.b.data(), L.x.data(), 1);
-    }
+    smooth(L, true);
     L.op.residual(L.x.data(), L.b.data(), L.r.data());
     Level& C = levels_[l + 1];
     std::fill(C.b.begin(), C.b.end(), 0.0);
@@ -224,14 +331,12 @@ private:
     vcycle(l + 1);
     for (std::size_t c = 0; c < L.op.size; ++c)
       if (L.op.active[c]) L.x[c] += C.x[L.parent[c]];
-    for (int s = 0; s < opt_.smoothing; ++s) {
-      smooth_colour(L.op, L.b.data(), L.x.data(), 1);
-      smooth_colour(L.op, L.b.data(), L.x.data(), 0);
-    }
+    smooth(L, false);
   }
 
   Options opt_;
   std::vector<Level> levels_;
+  std::vector<double> cp_, dp_;
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> coarse_solver_;
 };
 

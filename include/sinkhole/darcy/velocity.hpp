@@ -90,10 +90,10 @@ void to_cartesian_vectors(const Grid<Coord>& g, const std::array<std::vector<dou
 
 /// Head gradient per cell (native components, per unit length): -q_a / k_a (consistent with the
 /// cell's own Darcy law, exact across layer interfaces); 0 in impermeable cells.
-template <class Coord>
-void head_gradient_native(const Fields<Coord::dim>& f, const std::array<std::vector<double>, Coord::dim>& q,
-                          std::array<std::vector<double>, Coord::dim>& grad) {
-  for (int a = 0; a < Coord::dim; ++a) {
+template <int Dim>
+void head_gradient_native(const Fields<Dim>& f, const std::array<std::vector<double>, Dim>& q,
+                          std::array<std::vector<double>, Dim>& grad) {
+  for (int a = 0; a < Dim; ++a) {
     grad[a].assign(q[a].size(), 0.0);
     for (std::size_t c = 0; c < q[a].size(); ++c)
       grad[a][c] = f.conductivity[a][c] > 0 ? -q[a][c] / f.conductivity[a][c] : 0.0;
