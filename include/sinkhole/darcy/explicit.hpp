@@ -16,8 +16,8 @@
 // and a step above it is refused with an Error that quotes the limit.
 //
 // ExplicitScheme::conservative is the same forward-Euler step on the finite-volume operator
-// (harmonic-mean faces); its limit is the Gershgorin bound min_c V_c S_c / diag_c (equal to E15
-// on a uniform interior).
+// (harmonic-mean faces); its limit is the Gershgorin bound of that operator (equal to E15 on a
+// uniform grid).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -126,14 +126,20 @@ double explicit_stable_step(const Grid<Coord>& g, const Fields<Coord::dim>& f, c
   return limit;
 }
 
-/// Gershgorin limit of the conservative forward-Euler step: min_c V_c n_c beta_f gamma / diag_c.
+/// Gershgorin limit of the conservative forward-Euler step: dt * lambda_max <= 2 with lambda_max
+/// bounded by the absolute row sum, dt <= min_c 2 V_c n_c beta_f gamma / (diag_c + sum_nb T),
+/// which equals the E15 value on a uniform grid (interior and boundary cells alike).
 template <class Coord>
 double conservative_stable_step(const Grid<Coord>& g, const Fields<Coord::dim>& f, const StencilSystem<Coord::dim>& sys,
                                 const WaterProperties& w = {}) {
   double limit = std::numeric_limits<double>::infinity();
-  for (std::size_t c = 0; c < g.size(); ++c)
-    if (sys.active[c] && sys.diag[c] > 0.0)
-      limit = std::min(limit, g.cell_volume(c) * f.porosity[c] * w.compressibility * w.unit_weight / sys.diag[c]);
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    if (!sys.active[c] || !(sys.diag[c] > 0.0)) continue;
+    double offdiag = sys.diag[c] - sys.storage[c];
+    for (int a = 0; a < Coord::dim; ++a) offdiag -= sys.dirichlet[a][c];
+    limit = std::min(limit, 2.0 * g.cell_volume(c) * f.porosity[c] * w.compressibility * w.unit_weight /
+                                (sys.diag[c] + std::max(offdiag, 0.0)));
+  }
   return limit;
 }
 
