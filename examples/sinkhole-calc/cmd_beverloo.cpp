@@ -2,6 +2,7 @@
 // unit width) or 3D orifice (2.5); mass, bulk-volume and solid-volume rates (ERRATA E14).
 #include <sinkhole/analytical/beverloo.hpp>
 
+#include <cmath>
 #include <memory>
 
 #include "command.hpp"
@@ -26,16 +27,20 @@ void setup(sinkhole::calc::Subcommand& cmd) {
     sinkhole::require(*k >= 0.0, "--k-shape must be >= 0");
     sinkhole::require((*W0)().value() > *k * (*dp)().value(), "--opening must be > k d_p (--k-shape times --dp)");
     const a::BeverlooConstants c{*C, *k};
+    auto finite = [](double v) {
+      sinkhole::require(std::isfinite(v), "--opening, --density and --C give a non-finite rate");
+      return v;
+    };
     if (*dim == 2) {
       const auto r = a::beverloo_slot((*W0)(), (*dp)(), (*rho)(), *n, c);
-      out.add("mass_rate", r.mass_rate.value(), "kg/(s m)");
-      out.add("bulk_volume_rate", r.bulk_volume_rate.value(), "m^2/s");
-      out.add("solid_volume_rate", r.solid_volume_rate.value(), "m^2/s");
+      out.add("mass_rate", finite(r.mass_rate.value()), "kg/(s m)");
+      out.add("bulk_volume_rate", finite(r.bulk_volume_rate.value()), "m^2/s");
+      out.add("solid_volume_rate", finite(r.solid_volume_rate.value()), "m^2/s");
     } else {
       const auto r = a::beverloo_orifice((*W0)(), (*dp)(), (*rho)(), *n, c);
-      out.add("mass_rate", r.mass_rate.value(), "kg/s");
-      out.add("bulk_volume_rate", r.bulk_volume_rate.value(), "m^3/s");
-      out.add("solid_volume_rate", r.solid_volume_rate.value(), "m^3/s");
+      out.add("mass_rate", finite(r.mass_rate.value()), "kg/s");
+      out.add("bulk_volume_rate", finite(r.bulk_volume_rate.value()), "m^3/s");
+      out.add("solid_volume_rate", finite(r.solid_volume_rate.value()), "m^3/s");
     }
   };
 }

@@ -2,6 +2,7 @@
 // Eq. 2.1 exact (ERRATA E1) or Eq. 3.3 small opening (E2). Heights from the pipe centre (Ch. 3).
 #include <sinkhole/analytical/inflow.hpp>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -31,6 +32,7 @@ void setup(sinkhole::calc::Subcommand& cmd) {
                       "--water-level must be >= --sand-height (both from the pipe centre)");
     try {
       const auto q = *form == "exact" ? a::inflow_2d_exact(in) : a::inflow_2d_small_opening(in);
+      sinkhole::require(std::isfinite(q.value()), "--k and the heights give a non-finite inflow");
       out.add("q_w", q.value(), "m^2/s");
     } catch (const sinkhole::Error& e) {
       throw sinkhole::Error(std::string(e.what()) + " [--defect, --sand-height, --pipe-radius]");

@@ -3,6 +3,7 @@
 // layer above the sand.
 #include <sinkhole/analytical/inflow.hpp>
 
+#include <cmath>
 #include <string>
 
 #include "command.hpp"
@@ -25,7 +26,9 @@ void setup(sinkhole::calc::Subcommand& cmd) {
     sinkhole::require(in.sand_height_above_pipe_centre > in.pipe_radius, "--sand-height must be > --pipe-radius (from the pipe centre)");
     sinkhole::require(in.water_layer_above_sand.value() >= 0.0, "--water-layer must be >= 0");
     try {
-      out.add("Q_w", a::inflow_3d(in).value(), "m^3/s");
+      const double Q = a::inflow_3d(in).value();
+      sinkhole::require(std::isfinite(Q), "--k and the heights give a non-finite inflow");
+      out.add("Q_w", Q, "m^3/s");
     } catch (const sinkhole::Error& e) {
       throw sinkhole::Error(std::string(e.what()) + " [--defect, --sand-height, --pipe-radius]");
     }

@@ -1,6 +1,8 @@
 // sinkhole-calc permeability: Kozeny–Carman hydraulic conductivity (Eq. 3.4 = 7.14, ERRATA E4).
 #include <sinkhole/analytical/permeability.hpp>
 
+#include <cmath>
+
 #include "command.hpp"
 
 namespace {
@@ -14,7 +16,9 @@ void setup(sinkhole::calc::Subcommand& cmd) {
     sinkhole::require(*n > 0.0 && *n < 1.0, "--porosity must be in (0, 1)");
     sinkhole::require((*dp)().value() > 0.0, "--dp must be > 0");
     sinkhole::require((*gamma)().value() > 0.0, "--gamma-w must be > 0");
-    out.add("k", sinkhole::analytical::kozeny_carman((*dp)(), *n, (*gamma)()).value(), "m/s");
+    const double k = sinkhole::analytical::kozeny_carman((*dp)(), *n, (*gamma)()).value();
+    sinkhole::require(std::isfinite(k), "--dp and --gamma-w give a non-finite permeability");
+    out.add("k", k, "m/s");
   };
 }
 }  // namespace

@@ -1,6 +1,8 @@
 // sinkhole-calc reynolds: pore length and pore Reynolds number (Sec. 5.3), Darcy validity Re < 10.
 #include <sinkhole/analytical/dimensionless.hpp>
 
+#include <cmath>
+
 #include "command.hpp"
 
 namespace {
@@ -14,6 +16,7 @@ void setup(sinkhole::calc::Subcommand& cmd) {
     sinkhole::require(*n > 0.0 && *n < 1.0, "--porosity must be in (0, 1)");
     sinkhole::require((*dp)().value() > 0.0, "--dp must be > 0");
     const double re = a::pore_reynolds_number((*v)(), (*dp)(), *n);
+    sinkhole::require(std::isfinite(re), "--velocity and --dp give a non-finite Reynolds number");
     out.add("l_pore", a::pore_length((*dp)(), *n).value(), "m");
     out.add("re", re, "1");
     out.add_bool("darcy_valid", a::darcy_valid(re));

@@ -1,0 +1,5 @@
+calc_case(permeability ARGS permeability --dp "0.96 mm" --porosity 0.4 KEYS k)
+calc_case(permeability_gamma_w ARGS permeability --dp "0.96 mm" --porosity 0.4 --gamma-w "10 kN/m^3" KEYS k)
+calc_error(permeability_porosity ARGS permeability --dp "0.96 mm" --porosity 1.2 MESSAGE "--porosity must be in \\(0, 1\\)")
+calc_error(permeability_dp_unit ARGS permeability --dp "0.96 m/s" --porosity 0.4 MESSAGE "--dp: .*expected a length")
+calc_error(permeability_missing_dp ARGS permeability --porosity 0.4 MESSAGE "--dp")

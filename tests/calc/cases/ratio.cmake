@@ -1,0 +1,5 @@
+calc_case(ratio ARGS ratio --defect "9 mm" --dp "0.96 mm" KEYS ratio jammed)
+calc_case(ratio_jammed ARGS ratio --defect "2 mm" --dp "0.96 mm" KEYS ratio jammed)
+calc_case(ratio_extrapolate ARGS ratio --defect "90 mm" --dp "0.96 mm" --extrapolate KEYS ratio jammed)
+calc_error(ratio_beyond_fit ARGS ratio --defect "90 mm" --dp "0.96 mm" MESSAGE "53.6.*--extrapolate")
+calc_error(ratio_dp_unit ARGS ratio --defect "9 mm" --dp "0.96" MESSAGE "--dp: ")
