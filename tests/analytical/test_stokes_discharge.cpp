@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <sinkhole/analytical/stokes_discharge.hpp>
+#include <sinkhole/core/constants.hpp>
 
 #include <cmath>
 #include <string>
@@ -108,14 +109,6 @@ TEST_CASE("stokes_discharge_is_finite_as_P_goes_to_zero_and_to_infinity") {
   CHECK(r1.sand_velocity.value() == doctest::Approx(0.05).epsilon(1e-12));
   CHECK(std::isfinite(r1.sand_flow.value()));
   CHECK(stokes_fall_time_exact(1e300) == doctest::Approx(1e300));
-}
-
-TEST_CASE("opening_water_velocity_follows_eq_7_13") {
-  const auto k = u::hydraulic_conductivity::from_value(0.074);
-  const auto v = stokes_opening_water_velocity(k, mm_(300.0), mm_(150.0), mm_(3.0), 0.4);
-  CHECK(v.value() == doctest::Approx(2.0 * constants::pi * 0.074 * 0.45 / (0.4 * 3e-3 * std::log(4.0 * constants::pi * 0.3 / 3e-3))));
-  CHECK(stokes_error([&] { stokes_opening_water_velocity(k, mm_(0.1), mm_(1.0), mm_(3.0), 0.4); }).find("D / (4 pi)") !=
-        std::string::npos);
 }
 
 TEST_CASE("stokes_discharge_domain_errors_name_the_condition") {

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <string>
 
-#include "../core/constants.hpp"
 #include "../core/error.hpp"
 #include "../core/units.hpp"
 #include "lambert_w.hpp"
@@ -40,22 +39,7 @@ inline double stokes_relaxation_rate(double grain_diameter, double grain_density
   return 18.0 * viscosity / (grain_density * grain_diameter * grain_diameter);
 }
 
-/// Eq. 7.13 (Guo et al. 2013b): the (interstitial) water velocity at the opening,
-/// v_f0 = 2 pi k (h_s + h_w) / (n D ln(4 pi h_s / D)); h_s the sand layer height, h_w the
-/// water layer above the sand (Ch. 7 datum). Requires h_s > D / (4 pi).
-/// (Local copy; to be folded into analytical/inflow.hpp's v_f0.)
-inline units::velocity stokes_opening_water_velocity(units::hydraulic_conductivity k, units::length sand_height,
-                                                     units::length water_layer, units::length opening_width,
-                                                     double porosity) {
-  const double kk = k.value(), hs = sand_height.value(), hw = water_layer.value(), D = opening_width.value();
-  require(kk > 0.0, "k must be > 0");
-  require(D > 0.0, "opening width D must be > 0");
-  require(porosity > 0.0 && porosity < 1.0, "porosity must be in (0, 1)");
-  require(hw >= 0.0, "water layer h_w must be >= 0");
-  require(hs > D / (4.0 * constants::pi), "sand height h_s must be > D / (4 pi) (Eq. 7.13: ln(4 pi h_s / D) > 0)");
-  const double v = 2.0 * constants::pi * kk * (hs + hw) / (porosity * D * std::log(4.0 * constants::pi * hs / D));
-  return v * units::m_per_s;
-}
+// The opening water velocity v_f0 (Eq. 7.13) is analytical/inflow.hpp's opening_water_velocity.
 
 /// Inputs of the Ch. 7 model (SI quantities; water defaults).
 struct StokesDischargeParams {

@@ -1,0 +1,7 @@
+foreach(closure stokes white ergun-wenyu gidaspow difelice)
+  calc_case(drag_${closure} ARGS drag --closure ${closure} --dp "1.5 mm" --porosity 0.4 --relative-velocity "0.01 m/s" KEYS force)
+  calc_case(drag_${closure}_at_rest ARGS drag --closure ${closure} --dp "1.5 mm" --porosity 0.85 --relative-velocity "0 m/s" KEYS force)
+endforeach()
+calc_error(drag_unknown_closure ARGS drag --closure foo --dp "1.5 mm" --porosity 0.4 --relative-velocity "0.01 m/s" MESSAGE "--closure")
+calc_error(drag_porosity ARGS drag --closure gidaspow --dp "1.5 mm" --porosity 1.0 --relative-velocity "0.01 m/s" MESSAGE "--porosity must be")
+calc_error(drag_white_range ARGS drag --closure white --dp "1.5 mm" --porosity 0.4 --relative-velocity "1000 m/s" MESSAGE "--relative-velocity")

@@ -1,0 +1,3 @@
+calc_case(jet_base_case ARGS jet --dp "0.9 mm" --inlet "0.62 mm" --bed-height "0.3 m" --porosity 0.35 --friction-angle "35 deg" --wedge-angle "64 deg" --sphericity 0.52 --density "2650 kg/m^3" KEYS v_c lambda_c re_c froude)
+calc_error(jet_light_grains ARGS jet --dp "0.9 mm" --inlet "0.62 mm" --bed-height "0.3 m" --porosity 0.35 --friction-angle "35 deg" --density "900 kg/m^3" MESSAGE "--density must exceed")
+calc_error(jet_sphericity ARGS jet --dp "0.9 mm" --inlet "0.62 mm" --bed-height "0.3 m" --porosity 0.35 --friction-angle "35 deg" --sphericity 1.5 --density "2650 kg/m^3" MESSAGE "--sphericity")

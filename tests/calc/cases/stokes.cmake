@@ -1,0 +1,4 @@
+calc_case(stokes_medium_sand ARGS stokes --dp "0.97 mm" --opening "3 mm" --porosity 0.4 --density "2650 kg/m^3" --k "9.1e-3 m/s" --sand-height "200 mm" --water-layer "100 mm" --s0 "1 mm" KEYS v_f0 t0_exact t0_taylor v_s0 q_f q_s)
+calc_case(stokes_zero_arch ARGS stokes --dp "0.97 mm" --opening "3 mm" --porosity 0.4 --density "2650 kg/m^3" --k "9.1e-3 m/s" --sand-height "200 mm" --water-layer "100 mm" --s0 "0 mm" KEYS v_f0 t0_exact t0_taylor v_s0 q_f q_s)
+calc_error(stokes_low_sand ARGS stokes --dp "0.97 mm" --opening "3 mm" --porosity 0.4 --density "2650 kg/m^3" --k "9.1e-3 m/s" --sand-height "0.1 mm" --water-layer "100 mm" --s0 "1 mm" MESSAGE "--sand-height must be")
+calc_error(stokes_bad_k_unit ARGS stokes --dp "0.97 mm" --opening "3 mm" --porosity 0.4 --density "2650 kg/m^3" --k "9.1e-3 m" --sand-height "200 mm" --water-layer "100 mm" --s0 "1 mm" MESSAGE "--k: ")

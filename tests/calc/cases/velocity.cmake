@@ -1,0 +1,5 @@
+calc_case(velocity_plane ARGS velocity --dp "1.5 mm" --defect "10 mm" --bin-width "100 mm" --far-velocity "0.01 m/s" --x "0 mm" --y "10 mm" KEYS v terms)
+calc_case(velocity_axisymmetric ARGS velocity --geometry axisymmetric --dp "1.5 mm" --defect "10 mm" --bin-width "100 mm" --far-velocity "0.01 m/s" --x "2 mm" --y "100 mm" --B "5 mm" --tol 1e-6 KEYS v terms)
+calc_error(velocity_bad_geometry ARGS velocity --geometry conical --dp "1.5 mm" --defect "10 mm" --bin-width "100 mm" --far-velocity "0.01 m/s" --x "0 mm" --y "10 mm" MESSAGE "--geometry")
+calc_error(velocity_x_outside_bin ARGS velocity --dp "1.5 mm" --defect "10 mm" --bin-width "100 mm" --far-velocity "0.01 m/s" --x "80 mm" --y "10 mm" MESSAGE "--x must")
+calc_error(velocity_wrong_unit ARGS velocity --dp "1.5 mm" --defect "10 mm" --bin-width "100 mm" --far-velocity "0.01 m" --x "0 mm" --y "10 mm" MESSAGE "--far-velocity: .*expected a velocity")
