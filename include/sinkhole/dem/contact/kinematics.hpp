@@ -1,0 +1,47 @@
+#pragma once
+// The state of one contact as every law part sees it (grain-grain or grain-wall), and the
+// energy tally the laws fill when energy bookkeeping is on.
+#include "../spin.hpp"
+
+namespace sinkhole::dem {
+
+/// Geometry and relative motion at a contact between grain i and partner j (a grain or a
+/// wall; a wall has infinite mass and radius, zero velocity and spin).
+template <int Dim>
+struct ContactKinematics {
+  Vec<Dim> n;          // unit normal, from j towards i (the direction of the repulsive force on i)
+  double overlap;      // delta = r_i + r_j - distance (> 0 in contact)
+  double r_eff;        // R* = r_i r_j / (r_i + r_j) (r_i for a flat wall)
+  double m_eff;        // m* = m_i m_j / (m_i + m_j) (m_i for a wall)
+  double lever_i;      // distance from centre i to the contact point used for torques (r_i)
+  double lever_j;      // the same for j (r_j; 0 for a wall)
+  double inv_mass_i;   // for the rolling inertia
+  double inv_mass_j;
+  Vec<Dim> vt;         // tangential relative velocity of i w.r.t. j at the contact point
+  double vn;           // normal relative velocity (v_rel . n; negative while approaching)
+  Spin<Dim> w_rel;     // spin_i - spin_j (rolling laws use its rolling part)
+};
+
+/// Energies of one force evaluation (elastic: stored now; dissipated: during this step, J).
+struct EnergyTally {
+  double elastic_normal = 0.0;
+  double elastic_tangential = 0.0;
+  double elastic_rolling = 0.0;
+  double dissipated_viscous = 0.0;   // normal + tangential (+ rolling) viscous dashpots
+  double dissipated_friction = 0.0;  // Coulomb sliding (and rolling slip)
+  EnergyTally& operator+=(const EnergyTally& o) {
+    elastic_normal += o.elastic_normal;
+    elastic_tangential += o.elastic_tangential;
+    elastic_rolling += o.elastic_rolling;
+    dissipated_viscous += o.dissipated_viscous;
+    dissipated_friction += o.dissipated_friction;
+    return *this;
+  }
+};
+
+/// Empty history for law parts that keep none.
+struct NoHistory {
+  friend constexpr bool operator==(const NoHistory&, const NoHistory&) = default;
+};
+
+}  // namespace sinkhole::dem

@@ -1,0 +1,33 @@
+#pragma once
+// The incremental spring + Coulomb slider update shared by the linear (PFC) and the Mindlin
+// tangential laws; see linear_tangential.hpp for the algorithm.
+#include <cmath>
+
+#include "kinematics.hpp"
+
+namespace sinkhole::dem::detail {
+
+template <bool Track, int Dim>
+inline Vec<Dim> spring_slider(const ContactKinematics<Dim>& k, double fn, Vec<Dim>& xi,
+                              double dt, double ks, double c, double mu, EnergyTally& e) {
+  // Rotate the stored displacement into the current tangent plane, keeping its length.
+  const double old2 = xi.squaredNorm();
+  xi -= xi.dot(k.n) * k.n;
+  const double new2 = xi.squaredNorm();
+  if (new2 > 0.0 && new2 != old2) xi *= std::sqrt(old2 / new2);
+  xi += k.vt * dt;
+  Vec<Dim> ft = -ks * xi - c * k.vt;
+  const double fmax = mu * (fn > 0.0 ? fn : 0.0);
+  const double ft2 = ft.squaredNorm();
+  if constexpr (Track) e.dissipated_viscous += c * k.vt.squaredNorm() * dt;
+  if (ft2 > fmax * fmax) {
+    [[maybe_unused]] const double trial2 = xi.squaredNorm();
+    ft *= (ft2 > 0.0 ? fmax / std::sqrt(ft2) : 0.0);
+    xi = -(ft + c * k.vt) / ks;
+    if constexpr (Track) e.dissipated_friction += 0.5 * ks * (trial2 - xi.squaredNorm());
+  }
+  if constexpr (Track) e.elastic_tangential += 0.5 * ks * xi.squaredNorm();
+  return ft;
+}
+
+}  // namespace sinkhole::dem::detail

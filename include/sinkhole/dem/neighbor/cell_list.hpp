@@ -1,0 +1,353 @@
+#pragma once
+// NeighborList<Dim, History>: cell list with a Verlet skin (O(N) build), half pair list in
+// compressed-row form with the contact history stored next to each pair, and a per-grain list
+// of candidate wall contacts. At every build:
+//  1. periodic directions are wrapped into the domain;
+//  2. grains are binned into cubic cells of side >= 2 r_max + skin and re-sorted in cell order
+//     (vertical axis slowest), so that neighbours sit close in memory;
+//  3. each grain i lists the grains j > i of its own and the neighbouring cells closer than
+//     r_i + r_j + skin (minimum image across periodic sides) -- each pair once (Newton's 3rd law);
+//  4. the history of a pair that was listed before is carried over by matching grain ids.
+// Rebuild when the largest displacement since the last build exceeds skin/2 (System does it).
+//
+// Deterministic threading: the cell layers along the vertical axis form slabs; a row of slab s
+// only touches grains of slabs s and s+1 (and, across a periodic vertical side, slab 0 touches
+// the last slab). Slabs of one colour (2 colours, or 3 with a periodic vertical side) never
+// share a grain, so they run concurrently without locks, and every grain receives its
+// contributions in an order that does not depend on the number of threads.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "../../core/error.hpp"
+#include "../domain.hpp"
+#include "../particles.hpp"
+#include "../walls/wall_set.hpp"
+
+namespace sinkhole::dem {
+
+template <int Dim, class History>
+class NeighborList {
+public:
+  using VecD = Vec<Dim>;
+  static constexpr std::uint32_t absent = std::numeric_limits<std::uint32_t>::max();
+
+  // Half pair list: row i holds neighbour[offset[i] .. offset[i+1]) (all > i) and their histories.
+  std::vector<std::uint32_t> offset;
+  std::vector<std::uint32_t> neighbor;
+  std::vector<History> history;
+  // Candidate wall contacts of grain i: wall_index[wall_offset[i] .. wall_offset[i+1]).
+  std::vector<std::uint32_t> wall_offset;
+  std::vector<std::uint32_t> wall_index;
+  std::vector<History> wall_history;
+  // Slabs for the coloured parallel loop: grains [slab_start[s], slab_start[s+1]).
+  std::vector<std::uint32_t> slab_start;
+  int colours = 2;
+  // Positions at the last build (for the skin criterion).
+  std::vector<VecD> reference_position;
+  // Minimum image: period[k] and 1/period[k] (0 in non-periodic directions).
+  VecD period = VecD::Zero();
+  VecD inv_period = VecD::Zero();
+  bool periodic = false;
+
+  double skin() const { return skin_; }
+  std::size_t pair_count() const { return neighbor.size(); }
+  std::size_t build_count() const { return builds_; }
+  std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+  double cell_size(int k) const { return cell_size_[k]; }
+
+  /// Bytes of neighbour and contact storage (pairs, histories, walls, cells, slabs, reference).
+  std::size_t bytes() const {
+    return offset.capacity() * 4 + neighbor.capacity() * 4 + history.capacity() * sizeof(History) +
+           wall_offset.capacity() * 4 + wall_index.capacity() * 4 +
+           wall_history.capacity() * sizeof(History) + slab_start.capacity() * 4 +
+           reference_position.capacity() * sizeof(VecD) + cell_start_.capacity() * 4;
+  }
+
+  /// Minimum-image separation x_i - x_j.
+  VecD separation(const VecD& xi, const VecD& xj) const {
+    VecD d = xi - xj;
+    if (periodic)
+      for (int k = 0; k < Dim; ++k) d[k] -= period[k] * std::nearbyint(d[k] * inv_period[k]);
+    return d;
+  }
+
+  /// Builds the lists; re-sorts `p` in cell order. Carries histories over by grain id.
+  void build(Particles<Dim>& p, const Domain<Dim>& domain, const WallSet<Dim>& walls, double skin_length) {
+    require(std::isfinite(skin_length) && skin_length > 0.0,
+            "NeighborList: the skin must be positive, got " + std::to_string(skin_length));
+    skin_ = skin_length;
+    ++builds_;
+    const std::size_t n = p.size();
+    require(n < absent, "NeighborList: too many grains");
+    domain.validate();
+
+    // Remember the old lists by grain id.
+    old_ids_.swap(built_ids_);
+    old_offset_.swap(offset);
+    old_neighbor_.swap(neighbor);
+    old_history_.swap(history);
+    old_wall_offset_.swap(wall_offset);
+    old_wall_index_.swap(wall_index);
+    old_wall_history_.swap(wall_history);
+    const bool had_old = old_offset_.size() == old_ids_.size() + 1 && !old_ids_.empty();
+
+    // 1. periodic wrap
+    periodic = domain.any_periodic();
+    for (int k = 0; k < Dim; ++k) {
+      period[k] = domain.periodic[k] ? domain.length(k) : 0.0;
+      inv_period[k] = domain.periodic[k] ? 1.0 / domain.length(k) : 0.0;
+    }
+    if (periodic)
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < Dim; ++k)
+          if (domain.periodic[k]) {
+            double& x = p.position[i][k];
+            x -= period[k] * std::floor((x - domain.lo[k]) * inv_period[k]);
+            if (x >= domain.hi[k]) x = domain.lo[k];  // rounding at the upper side
+          }
+
+    // 2. grid
+    double r_max = 0.0;
+    VecD lo = VecD::Constant(std::numeric_limits<double>::max());
+    VecD hi = VecD::Constant(std::numeric_limits<double>::lowest());
+    for (std::size_t i = 0; i < n; ++i) {
+      r_max = std::max(r_max, p.radius[i]);
+      lo = lo.cwiseMin(p.position[i]);
+      hi = hi.cwiseMax(p.position[i]);
+    }
+    if (n == 0) { lo.setZero(); hi.setZero(); }
+    const double cutoff = 2.0 * r_max + skin_;
+    double cs = cutoff;
+    for (;;) {
+      std::size_t total = 1;
+      for (int k = 0; k < Dim; ++k) {
+        if (domain.periodic[k]) {
+          const int c = static_cast<int>(std::floor(domain.length(k) / cutoff));
+          require(c >= 3, "NeighborList: periodic direction " + std::to_string(k) + " is " +
+                              std::to_string(domain.length(k)) +
+                              " m long; it must be at least 3 cutoffs (3 x (2 r_max + skin) = " +
+                              std::to_string(3 * cutoff) + " m)");
+          nc_[k] = c;
+          cell_size_[k] = domain.length(k) / c;
+          grid_lo_[k] = domain.lo[k];
+        } else {
+          nc_[k] = static_cast<int>(std::floor((hi[k] - lo[k]) / cs)) + 1;
+          cell_size_[k] = cs;
+          grid_lo_[k] = lo[k];
+        }
+        total *= static_cast<std::size_t>(nc_[k]);
+      }
+      if (total <= 8 * n + 64) break;
+      cs *= 1.26;  // a sparse, spread-out system: coarser cells
+    }
+    std::size_t ncell = 1;
+    for (int k = 0; k < Dim; ++k) ncell *= static_cast<std::size_t>(nc_[k]);
+
+    // 3. counting sort in cell order (stable: deterministic)
+    cell_of_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) cell_of_[i] = cell_index(p.position[i]);
+    cell_start_.assign(ncell + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
+    for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+    order_.resize(n);
+    {
+      fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+      for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    p.permute(order_);
+    {
+      std::vector<std::uint32_t> sorted_cell(n);
+      for (std::size_t k = 0; k < n; ++k) sorted_cell[k] = cell_of_[order_[k]];
+      cell_of_.swap(sorted_cell);
+    }
+
+    // id -> old index
+    if (had_old) {
+      old_index_of_id_.assign(p.id_bound(), absent);
+      for (std::size_t i = 0; i < old_ids_.size(); ++i) old_index_of_id_[old_ids_[i]] = static_cast<std::uint32_t>(i);
+    }
+
+    // 4. pairs
+    offset.assign(n + 1, 0);
+    neighbor.clear();
+    history.clear();
+    neighbor.reserve(old_neighbor_.size() + n);
+    history.reserve(old_neighbor_.size() + n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const VecD xi = p.position[i];
+      const double ri = p.radius[i] + skin_;
+      std::array<int, Dim> ci = coords(cell_of_[i]);
+      const std::size_t own = cell_of_[i];
+      for_each_neighbor_cell(ci, [&](std::size_t c) {
+        if (c < own) return;
+        std::uint32_t j = c == own ? static_cast<std::uint32_t>(i + 1) : cell_start_[c];
+        const std::uint32_t end = cell_start_[c + 1];
+        for (; j < end; ++j) {
+          const VecD d = separation(xi, p.position[j]);
+          const double rc = ri + p.radius[j];
+          if (d.squaredNorm() < rc * rc) {
+            neighbor.push_back(j);
+            history.push_back(had_old ? old_pair_history(p.id[i], p.id[j]) : History{});
+          }
+        }
+      });
+      offset[i + 1] = static_cast<std::uint32_t>(neighbor.size());
+    }
+
+    // 5. walls
+    wall_offset.assign(n + 1, 0);
+    wall_index.clear();
+    wall_history.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t w = 0; w < walls.size(); ++w) {
+        VecD nrm = VecD::Zero();
+        const double s = walls[w].gap(p.position[i], nrm);
+        if (s < p.radius[i] + skin_) {
+          wall_index.push_back(static_cast<std::uint32_t>(w));
+          wall_history.push_back(had_old ? old_wall_history(p.id[i], static_cast<std::uint32_t>(w)) : History{});
+        }
+      }
+      wall_offset[i + 1] = static_cast<std::uint32_t>(wall_index.size());
+    }
+
+    // 6. slabs along the vertical (slowest) axis
+    constexpr int vz = Dim - 1;
+    const int layers = nc_[vz];
+    std::size_t per_layer = 1;
+    for (int k = 0; k < vz; ++k) per_layer *= static_cast<std::size_t>(nc_[k]);
+    int slabs = layers;
+    colours = 2;
+    if (domain.periodic[vz]) {
+      colours = 3;
+      slabs = 3 * (layers / 3);
+    }
+    slab_start.assign(static_cast<std::size_t>(slabs) + 1, 0);
+    for (int s = 0; s < slabs; ++s) slab_start[s] = cell_start_[static_cast<std::size_t>(s) * per_layer];
+    slab_start[slabs] = static_cast<std::uint32_t>(n);  // the last slab takes any extra layers
+
+    reference_position = p.position;
+    built_ids_ = p.id;
+  }
+
+  /// Largest squared displacement since the last build.
+  double max_displacement2(const Particles<Dim>& p) const {
+    double m = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) m = std::max(m, (p.position[i] - reference_position[i]).squaredNorm());
+    return m;
+  }
+
+  /// The listed pairs as grain-id pairs (smaller id first), sorted; for tests.
+  std::vector<std::pair<GrainId, GrainId>> id_pairs(const Particles<Dim>& p) const {
+    std::vector<std::pair<GrainId, GrainId>> out;
+    for (std::size_t i = 0; i + 1 < offset.size(); ++i)
+      for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
+        GrainId a = p.id[i], b = p.id[neighbor[k]];
+        out.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+private:
+  double skin_ = 0.0;
+  std::size_t builds_ = 0;
+  std::array<int, Dim> nc_{};
+  VecD cell_size_ = VecD::Zero();
+  VecD grid_lo_ = VecD::Zero();
+  std::vector<std::uint32_t> cell_start_, cell_of_, order_, fill_;
+  std::vector<GrainId> old_ids_, built_ids_;
+  std::vector<std::uint32_t> old_offset_, old_neighbor_, old_wall_offset_, old_wall_index_, old_index_of_id_;
+  std::vector<History> old_history_, old_wall_history_;
+
+  std::uint32_t cell_index(const VecD& x) const {
+    std::size_t idx = 0;
+    for (int k = Dim - 1; k >= 0; --k) {
+      int c = static_cast<int>(std::floor((x[k] - grid_lo_[k]) / cell_size_[k]));
+      c = std::clamp(c, 0, nc_[k] - 1);
+      idx = idx * static_cast<std::size_t>(nc_[k]) + static_cast<std::size_t>(c);
+    }
+    return static_cast<std::uint32_t>(idx);
+  }
+
+  std::array<int, Dim> coords(std::size_t idx) const {
+    std::array<int, Dim> c{};
+    for (int k = 0; k < Dim; ++k) {
+      c[k] = static_cast<int>(idx % static_cast<std::size_t>(nc_[k]));
+      idx /= static_cast<std::size_t>(nc_[k]);
+    }
+    return c;
+  }
+
+  template <class F>
+  void for_each_neighbor_cell(const std::array<int, Dim>& c, F&& f) const {
+    std::array<int, Dim> o{};
+    o.fill(-1);
+    for (;;) {
+      std::size_t idx = 0;
+      bool ok = true;
+      for (int k = Dim - 1; k >= 0; --k) {
+        int q = c[k] + o[k];
+        if (q < 0 || q >= nc_[k]) {
+          if (period[k] > 0.0) q = (q + nc_[k]) % nc_[k];
+          else { ok = false; break; }
+        }
+        idx = idx * static_cast<std::size_t>(nc_[k]) + static_cast<std::size_t>(q);
+      }
+      if (ok) f(idx);
+      int k = 0;
+      while (k < Dim && ++o[k] > 1) { o[k] = -1; ++k; }
+      if (k == Dim) break;
+    }
+  }
+
+  History old_pair_history(GrainId a, GrainId b) const {
+    if (a >= old_index_of_id_.size() || b >= old_index_of_id_.size()) return History{};
+    std::uint32_t oa = old_index_of_id_[a], ob = old_index_of_id_[b];
+    if (oa == absent || ob == absent) return History{};
+    const bool swapped = oa > ob;
+    if (swapped) std::swap(oa, ob);
+    for (std::uint32_t k = old_offset_[oa]; k < old_offset_[oa + 1]; ++k)
+      if (old_neighbor_[k] == ob) {
+        History h = old_history_[k];
+        if (swapped) {
+          if constexpr (requires(History& x) { x.flip(); }) h.flip();
+        }
+        return h;
+      }
+    return History{};
+  }
+
+  History old_wall_history(GrainId a, std::uint32_t w) const {
+    if (a >= old_index_of_id_.size()) return History{};
+    const std::uint32_t oa = old_index_of_id_[a];
+    if (oa == absent || old_wall_offset_.size() != old_ids_.size() + 1) return History{};
+    for (std::uint32_t k = old_wall_offset_[oa]; k < old_wall_offset_[oa + 1]; ++k)
+      if (old_wall_index_[k] == w) return old_wall_history_[k];
+    return History{};
+  }
+};
+
+/// Brute-force reference: every pair (smaller id first) closer than r_i + r_j + skin
+/// (minimum image across the periodic sides of `domain`), sorted. O(N^2); for tests.
+template <int Dim>
+std::vector<std::pair<GrainId, GrainId>> brute_force_pairs(const Particles<Dim>& p, const Domain<Dim>& domain,
+                                                           double skin) {
+  std::vector<std::pair<GrainId, GrainId>> out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      Vec<Dim> d = p.position[i] - p.position[j];
+      for (int k = 0; k < Dim; ++k)
+        if (domain.periodic[k]) d[k] -= domain.length(k) * std::nearbyint(d[k] / domain.length(k));
+      const double rc = p.radius[i] + p.radius[j] + skin;
+      if (d.squaredNorm() < rc * rc) out.emplace_back(std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]));
+    }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace sinkhole::dem

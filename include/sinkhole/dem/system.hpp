@@ -1,0 +1,681 @@
+#pragma once
+// System<Dim, Law>: grains + walls + neighbour list + integrator. The contact law is a
+// template argument (inlined in the contact loop); external forces come in as effects:
+//
+//   dem::System<3> sys(dem::table_5_1_law<3>(), dem::table_5_1_law<3>());   // grain, wall law
+//   sys.add_grain({0, 0, 0.01}, 0.75e-3, 2650.0);
+//   sys.walls().add_box(lo, hi);                     // or sys.add_wall(Wall<3>::pipe(...))
+//   sys.set_time_step(sys.auto_time_step());         // 0.2 sqrt(m_min/k_max)
+//   dem::Gravity<3> gravity;
+//   sys.run(1000, gravity);                          // or sys.step(gravity, drag, ...)
+//
+// Step (velocity Verlet, the default; Integrator::symplectic_euler is the alternative):
+//   v += dt/2 F/m, w += dt/2 T/I; x += dt v           (tunnelling and NaN checks)
+//   rebuild the neighbour list if max |x - x_ref| > skin/2
+//   effects' pre_force; contact forces (grain pairs, walls); effects' add_force;
+//   PFC local damping F_k -= alpha |F_k| sign(v_k) (Table 5.1: alpha = 0.1);
+//   v += dt/2 F/m, w += dt/2 T/I; t += dt; erosion; effects' post_step.
+// Threads: OpenMP with `threads` (0 = the OpenMP default); any thread count gives bit-identical
+// trajectories (see neighbor/cell_list.hpp and the fixed-size blocks below).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#define SINKHOLE_DEM_OMP(x) _Pragma(#x)
+#else
+#define SINKHOLE_DEM_OMP(x)
+#endif
+
+#include "../core/error.hpp"
+#include "contact/law.hpp"
+#include "domain.hpp"
+#include "effects.hpp"
+#include "energy.hpp"
+#include "erosion.hpp"
+#include "neighbor/cell_list.hpp"
+#include "particles.hpp"
+#include "timestep.hpp"
+#include "walls/wall_set.hpp"
+
+namespace sinkhole::dem {
+
+enum class Integrator { velocity_verlet, symplectic_euler };
+
+struct SystemSettings {
+  double skin = 0.15e-3;                       // Verlet skin (m)
+  double local_damping = 0.1;                  // PFC local damping alpha (Table 5.1); 0 = off
+  Integrator integrator = Integrator::velocity_verlet;
+  bool track_energy = false;                   // fill Energy's elastic and dissipated terms
+  double safety = default_time_step_safety;    // for auto_time_step() and the guard's warning
+  int threads = 0;                             // OpenMP threads; 0 = omp_get_max_threads()
+};
+
+template <int Dim, class Law = LinearLaw<Dim>>
+class System {
+  static_assert(valid_dimension<Dim>, "System<Dim>: Dim must be 2 (disks) or 3 (spheres)");
+  static_assert(Law::dim == Dim, "System<Dim, Law>: the contact law is for another dimension");
+
+public:
+  using VecD = Vec<Dim>;
+  using SpinD = Spin<Dim>;
+  using History = typename Law::History;
+  using ErosionHandler = std::function<ErosionAction(const ErosionEvent<Dim>&, Particles<Dim>&, std::size_t)>;
+  static constexpr int dim = Dim;
+
+  explicit System(const Law& grain_law = Law{}, const Law& wall_law = Law{},
+                  const Domain<Dim>& domain = Domain<Dim>{}, const SystemSettings& settings = {})
+      : law_(grain_law), wall_law_(wall_law), domain_(domain), settings_(settings) {
+    domain_.validate();
+    set_settings(settings);
+  }
+
+  // ---- grains ----
+  Particles<Dim>& particles() { return p_; }
+  const Particles<Dim>& particles() const { return p_; }
+  std::size_t size() const { return p_.size(); }
+
+  /// Adds a grain (radius in m, density in kg/m^3); returns its id.
+  GrainId add_grain(const VecD& x, double radius, double density, const VecD& v = VecD::Zero(),
+                    GrainTag tag = GrainTag::original) {
+    const GrainId id = p_.add(x, radius, density, v, tag);
+    structure_changed();
+    return id;
+  }
+  /// Removes the grain at storage index i (swap with the last grain).
+  void remove_grain_at(std::size_t i) {
+    p_.remove_at(i);
+    dirty_ = true;
+  }
+  /// Call after moving grains or changing radii/masses by hand through particles().
+  void structure_changed() {
+    dirty_ = true;
+    forces_valid_ = false;
+    dt_checked_ = false;
+  }
+
+  // ---- walls ----
+  /// Mutable walls (marks the wall contacts for a rebuild); prefer add_wall().
+  WallSet<Dim>& walls() { structure_changed(); return walls_; }
+  const WallSet<Dim>& walls() const { return walls_; }
+  std::size_t add_wall(const Wall<Dim>& w) {
+    structure_changed();
+    return walls_.add(w);
+  }
+
+  // ---- laws, domain, settings ----
+  const Law& law() const { return law_; }
+  const Law& wall_law() const { return wall_law_; }
+  void set_law(const Law& grain_law) { law_ = grain_law; forces_valid_ = false; dt_checked_ = false; }
+  void set_wall_law(const Law& wall_law) { wall_law_ = wall_law; forces_valid_ = false; dt_checked_ = false; }
+  const Domain<Dim>& domain() const { return domain_; }
+  void set_domain(const Domain<Dim>& d) { d.validate(); domain_ = d; structure_changed(); }
+  const SystemSettings& settings() const { return settings_; }
+  void set_settings(const SystemSettings& s) {
+    require(s.skin > 0.0 && std::isfinite(s.skin), "System: skin must be positive");
+    require(s.local_damping >= 0.0 && s.local_damping < 1.0, "System: local damping must be in [0, 1)");
+    require(s.safety > 0.0, "System: time-step safety factor must be positive");
+    settings_ = s;
+#ifdef _OPENMP
+    threads_ = s.threads > 0 ? s.threads : omp_get_max_threads();
+#else
+    threads_ = 1;
+#endif
+    dirty_ = true;
+    dt_checked_ = false;
+  }
+  int threads() const { return threads_; }
+
+  // ---- time ----
+  double time() const { return time_; }
+  void set_time(double t) { time_ = t; }
+  std::size_t step_count() const { return step_; }
+  double time_step() const { return dt_; }
+  /// Sets dt; refuses it above the stability limit sqrt(m_min/k_max) (sinkhole::Error) and
+  /// warns above the safety factor. Re-checked when grains or laws change.
+  void set_time_step(double dt) {
+    require(std::isfinite(dt) && dt > 0.0, "System::set_time_step: dt must be positive, got " + std::to_string(dt));
+    dt_ = dt;
+    dt_checked_ = false;
+    if (min_movable_mass() > 0.0) check_dt();
+  }
+  /// The stability limit sqrt(m_min / k_max) for the current grains and laws.
+  double stability_limit() const { return dem::stability_limit(min_movable_mass(), max_stiffness()); }
+  /// safety * sqrt(m_min / k_max).
+  double auto_time_step(double safety = -1.0) const {
+    return (safety > 0.0 ? safety : settings_.safety) * stability_limit();
+  }
+  double max_stiffness() const { return std::max(law_.stiffness_estimate(), wall_law_.stiffness_estimate()); }
+  double min_movable_mass() const {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.inv_mass[i] > 0.0) m = std::min(m, p_.mass[i]);
+    return std::isfinite(m) ? m : 0.0;
+  }
+
+  // ---- stepping ----
+  /// One time step with the given effects (see effects.hpp).
+  template <class... Effects>
+  void step(Effects&&... effects) {
+    if (dt_ <= 0.0) set_time_step(auto_time_step());
+    if (!dt_checked_) check_dt();
+    if (settings_.integrator == Integrator::velocity_verlet) {
+      if (!forces_valid_) {
+        rebuild_if_needed(true);
+        compute_forces(0.0, effects...);
+        finish<false, false>(effects...);  // total force at the start state, no kick
+        forces_valid_ = true;
+      }
+      kick_drift(true);
+      rebuild_if_needed(false);
+      compute_forces(dt_, effects...);
+      finish<true, false>(effects...);
+    } else {
+      rebuild_if_needed(false);
+      compute_forces(dt_, effects...);
+      finish<true, true>(effects...);
+      forces_valid_ = true;
+    }
+    time_ += dt_;
+    ++step_;
+    if (pending_error_.size()) {
+      std::string e;
+      e.swap(pending_error_);
+      throw Error(e);
+    }
+    erode();
+    (post_step_one(effects), ...);
+  }
+
+  template <class... Effects>
+  void run(std::size_t steps, Effects&&... effects) {
+    for (std::size_t k = 0; k < steps; ++k) step(effects...);
+  }
+
+  // ---- erosion ----
+  const std::vector<ErosionEvent<Dim>>& erosion_log() const { return erosion_log_; }
+  void clear_erosion_log() { erosion_log_.clear(); }
+  /// Eroded solid volume so far (m^3).
+  double eroded_volume() const {
+    double v = 0.0;
+    for (const auto& e : erosion_log_) v += e.volume;
+    return v;
+  }
+  /// Called for each grain passing a defect; return keep after moving the grain elsewhere.
+  void set_erosion_handler(ErosionHandler h) { erosion_handler_ = std::move(h); }
+
+  // ---- energy ----
+  /// Kinetic energy now; elastic terms of the last force evaluation and cumulative
+  /// dissipation (the latter two only with settings.track_energy).
+  Energy energy() const {
+    Energy e = ledger_;
+    double kt = 0.0, kr = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      if (p_.inv_mass[i] == 0.0) continue;
+      kt += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
+      kr += 0.5 * p_.inertia[i] * spin_norm2(p_.spin[i]);
+    }
+    e.kinetic_translational = kt;
+    e.kinetic_rotational = kr;
+    return e;
+  }
+  void reset_energy_ledger() { ledger_ = Energy{}; }
+
+  // ---- neighbour list ----
+  const NeighborList<Dim, History>& neighbor_list() const { return nl_; }
+  /// Forces a neighbour rebuild at the next step.
+  void request_rebuild() { dirty_ = true; }
+  /// Rebuilds now (re-sorts the grains).
+  void rebuild() {
+    nl_.build(p_, domain_, walls_, settings_.skin);
+    dirty_ = false;
+  }
+  /// Grain, neighbour and contact storage per grain (bytes).
+  double bytes_per_grain() const {
+    if (p_.empty()) return 0.0;
+    return static_cast<double>(Particles<Dim>::bytes_per_grain()) +
+           static_cast<double>(nl_.bytes()) / static_cast<double>(p_.size());
+  }
+  /// Number of grain pairs in contact (overlap > 0) at the current positions.
+  std::size_t contact_count() const {
+    std::size_t c = 0;
+    for (std::size_t i = 0; i + 1 < nl_.offset.size() && i < p_.size(); ++i)
+      for (std::uint32_t k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
+        const std::uint32_t j = nl_.neighbor[k];
+        const double rs = p_.radius[i] + p_.radius[j];
+        if (nl_.separation(p_.position[i], p_.position[j]).squaredNorm() < rs * rs) ++c;
+      }
+    return c;
+  }
+
+private:
+  static constexpr std::size_t block = 1024;  // fixed grain blocks: deterministic reductions
+  static constexpr std::size_t parallel_threshold = 512;  // fewer grains: run serially
+
+  Particles<Dim> p_;
+  Law law_, wall_law_;
+  Domain<Dim> domain_;
+  SystemSettings settings_;
+  WallSet<Dim> walls_;
+  NeighborList<Dim, History> nl_;
+  int threads_ = 1;
+  double dt_ = 0.0;
+  double time_ = 0.0;
+  std::size_t step_ = 0;
+  bool dirty_ = true;
+  bool forces_valid_ = false;
+  bool dt_checked_ = false;
+  double max_disp2_ = std::numeric_limits<double>::infinity();
+  Energy ledger_;
+  std::vector<EnergyTally> slab_tally_;
+  std::vector<double> block_acc_;  // per block: local dissipation, external work
+  std::vector<ErosionEvent<Dim>> erosion_log_;
+  ErosionHandler erosion_handler_;
+  std::string pending_error_;
+
+  std::size_t blocks() const { return (p_.size() + block - 1) / block; }
+
+  void check_dt() {
+    const double m = min_movable_mass();
+    if (m > 0.0) check_time_step(dt_, m, max_stiffness(), settings_.safety);
+    dt_checked_ = true;
+  }
+
+  void rebuild_if_needed(bool force) {
+    const double h = 0.5 * settings_.skin;
+    if (force || dirty_ || nl_.reference_position.size() != p_.size() || max_disp2_ > h * h) {
+      nl_.build(p_, domain_, walls_, settings_.skin);
+      dirty_ = false;
+      max_disp2_ = 0.0;
+    }
+  }
+
+  // Non-finite / tunnelling reports: the lowest grain index wins (deterministic).
+  struct Fault {
+    std::size_t index = std::numeric_limits<std::size_t>::max();
+    int what = 0;  // 1 velocity, 2 position, 3 force, 4 torque, 5 spin, 6 tunnelling
+  };
+
+  [[noreturn]] void throw_fault(const Fault& f, bool before_step) {
+    std::ostringstream os;
+    const std::size_t i = f.index;
+    const std::size_t stepno = before_step ? step_ : step_ + 1;
+    static const char* names[] = {"", "velocity", "position", "force", "torque", "spin"};
+    if (f.what == 6) {
+      os << "grain id " << p_.id[i] << " moved more than the neighbour skin " << settings_.skin
+         << " m in one step at step " << stepno << " (t = " << time_ << " s): speed "
+         << p_.velocity[i].norm() << " m/s, time step " << dt_ << " s, displacement "
+         << p_.velocity[i].norm() * dt_ << " m; reduce the time step or increase the skin";
+    } else {
+      os << "non-finite " << names[f.what] << " of grain id " << p_.id[i] << " (storage index " << i
+         << ") at step " << stepno << " (t = " << time_ << " s)";
+    }
+    throw Error(os.str());
+  }
+
+  // First half kick and drift (velocity Verlet).
+  void kick_drift(bool verlet) {
+    (void)verlet;
+    const std::size_t n = p_.size();
+    const double h = 0.5 * dt_;
+    const double dt = dt_;
+    const double skin2 = settings_.skin * settings_.skin;
+    double md2 = 0.0;
+    std::size_t bad = std::numeric_limits<std::size_t>::max();
+    int what = 0;
+    auto* x = p_.position.data();
+    auto* v = p_.velocity.data();
+    auto* w = p_.spin.data();
+    const auto* f = p_.force.data();
+    const auto* t = p_.torque.data();
+    const double* im = p_.inv_mass.data();
+    const double* ii = p_.inv_inertia.data();
+    const auto* xr = nl_.reference_position.size() >= n ? nl_.reference_position.data() : nullptr;
+    const std::ptrdiff_t nn = static_cast<std::ptrdiff_t>(n);
+    SINKHOLE_DEM_OMP(omp parallel for num_threads(threads_) if(threads_ > 1 && n > parallel_threshold) schedule(static) reduction(max: md2) reduction(min: bad))
+    for (std::ptrdiff_t si = 0; si < nn; ++si) {
+      const std::size_t i = static_cast<std::size_t>(si);
+      v[i] += (h * im[i]) * f[i];
+      w[i] += (h * ii[i]) * t[i];
+      const VecD dx = dt * v[i];
+      x[i] += dx;
+      const double dx2 = dx.squaredNorm();
+      if (xr) md2 = std::max(md2, (x[i] - xr[i]).squaredNorm());
+      if (!(dx2 <= skin2) || !x[i].allFinite() || !spin_finite(w[i])) bad = std::min(bad, i);
+    }
+    max_disp2_ = md2;
+    if (bad != std::numeric_limits<std::size_t>::max()) {
+      Fault fl{bad, 0};
+      if (!v[bad].allFinite()) fl.what = 1;
+      else if (!x[bad].allFinite()) fl.what = 2;
+      else if (!spin_finite(w[bad])) fl.what = 5;
+      else fl.what = 6;
+      (void)what;
+      throw_fault(fl, false);
+    }
+  }
+
+  template <class... Effects>
+  void compute_forces(double dt_hist, Effects&... effects) {
+    (pre_force_one(effects), ...);
+    const std::size_t n = p_.size();
+    auto* f = p_.force.data();
+    auto* t = p_.torque.data();
+    const std::ptrdiff_t nn = static_cast<std::ptrdiff_t>(n);
+    SINKHOLE_DEM_OMP(omp parallel for num_threads(threads_) if(threads_ > 1 && n > parallel_threshold) schedule(static))
+    for (std::ptrdiff_t i = 0; i < nn; ++i) {
+      f[i].setZero();
+      t[i] = zero_spin<Dim>();
+    }
+    if (settings_.track_energy) {
+      if (nl_.periodic) contacts<true, true>(dt_hist);
+      else contacts<true, false>(dt_hist);
+    } else {
+      if (nl_.periodic) contacts<false, true>(dt_hist);
+      else contacts<false, false>(dt_hist);
+    }
+  }
+
+  template <bool Track, bool Periodic>
+  void contacts(double dt) {
+    const std::size_t slabs = nl_.slab_start.size() - 1;
+    const std::size_t colours = static_cast<std::size_t>(nl_.colours);
+    if constexpr (Track) slab_tally_.assign(slabs, EnergyTally{});
+    const std::size_t n = p_.size();
+    const std::size_t nb = blocks();
+    std::vector<EnergyTally> wall_tally;
+    if constexpr (Track) wall_tally.assign(nb, EnergyTally{});
+    const bool par = threads_ > 1 && n > parallel_threshold;
+    SINKHOLE_DEM_OMP(omp parallel num_threads(threads_) if(par))
+    {
+      for (std::size_t c = 0; c < colours; ++c) {
+        const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(slabs > c ? (slabs - c + colours - 1) / colours : 0);
+        SINKHOLE_DEM_OMP(omp for schedule(dynamic, 1))
+        for (std::ptrdiff_t q = 0; q < count; ++q) {
+          const std::size_t s = c + static_cast<std::size_t>(q) * colours;
+          EnergyTally dummy;
+          EnergyTally& tally = Track ? slab_tally_[s] : dummy;
+          pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
+        }
+      }
+      if (!walls_.empty()) {
+        SINKHOLE_DEM_OMP(omp for schedule(static))
+        for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
+          EnergyTally dummy;
+          EnergyTally& tally = Track ? wall_tally[static_cast<std::size_t>(b)] : dummy;
+          const std::size_t lo = static_cast<std::size_t>(b) * block;
+          wall_rows<Track>(lo, std::min(n, lo + block), dt, tally);
+        }
+      }
+    }
+    if constexpr (Track) {
+      EnergyTally sum;
+      for (const auto& e : slab_tally_) sum += e;
+      for (const auto& e : wall_tally) sum += e;
+      ledger_.elastic_normal = sum.elastic_normal;
+      ledger_.elastic_tangential = sum.elastic_tangential;
+      ledger_.elastic_rolling = sum.elastic_rolling;
+      ledger_.dissipated_viscous += sum.dissipated_viscous;
+      ledger_.dissipated_friction += sum.dissipated_friction;
+    }
+  }
+
+  template <bool Track, bool Periodic>
+  void pair_rows(std::size_t begin, std::size_t end, double dt, EnergyTally& tally) {
+    const VecD* __restrict x = p_.position.data();
+    const VecD* __restrict v = p_.velocity.data();
+    const SpinD* __restrict w = p_.spin.data();
+    VecD* __restrict f = p_.force.data();
+    SpinD* __restrict t = p_.torque.data();
+    const double* __restrict r = p_.radius.data();
+    const double* __restrict im = p_.inv_mass.data();
+    const std::uint32_t* __restrict off = nl_.offset.data();
+    const std::uint32_t* __restrict nb = nl_.neighbor.data();
+    History* __restrict hist = nl_.history.data();
+    const VecD period = nl_.period;
+    const VecD inv_period = nl_.inv_period;
+    ContactKinematics<Dim> k{};
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t kb = off[i], ke = off[i + 1];
+      if (kb == ke) continue;
+      const VecD xi = x[i];
+      const VecD vi = v[i];
+      const SpinD wi = w[i];
+      const double ri = r[i];
+      const double imi = im[i];
+      VecD fi = VecD::Zero();
+      SpinD ti = zero_spin<Dim>();
+      for (std::uint32_t q = kb; q < ke; ++q) {
+        const std::uint32_t j = nb[q];
+        VecD d = xi - x[j];
+        if constexpr (Periodic)
+          for (int a = 0; a < Dim; ++a) d[a] -= period[a] * std::nearbyint(d[a] * inv_period[a]);
+        const double rj = r[j];
+        const double rs = ri + rj;
+        const double d2 = d.squaredNorm();
+        if (d2 >= rs * rs) {
+          hist[q] = History{};
+          continue;
+        }
+        const double imsum = imi + im[j];
+        if (imsum == 0.0) continue;
+        const double dist = std::sqrt(d2);
+        if (dist > 0.0) k.n = d * (1.0 / dist);
+        else k.n = VecD::UnitX();
+        k.overlap = rs - dist;
+        k.r_eff = ri * rj / rs;
+        k.m_eff = 1.0 / imsum;
+        k.lever_i = ri;
+        k.lever_j = rj;
+        k.inv_mass_i = imi;
+        k.inv_mass_j = im[j];
+        const SpinD wj = w[j];
+        const VecD vrel = (vi - v[j]) - spin_cross(SpinD(ri * wi + rj * wj), k.n);
+        k.vn = vrel.dot(k.n);
+        k.vt = vrel - k.vn * k.n;
+        if constexpr (Law::has_rolling) k.w_rel = wi - wj;
+        VecD fij;
+        SpinD tii, tjj;
+        law_.template evaluate<Track>(k, hist[q], dt, tally, fij, tii, tjj);
+        fi += fij;
+        f[j] -= fij;
+        ti += tii;
+        t[j] += tjj;
+      }
+      f[i] += fi;
+      t[i] += ti;
+    }
+  }
+
+  template <bool Track>
+  void wall_rows(std::size_t begin, std::size_t end, double dt, EnergyTally& tally) {
+    ContactKinematics<Dim> k{};
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t kb = nl_.wall_offset[i], ke = nl_.wall_offset[i + 1];
+      if (kb == ke || p_.inv_mass[i] == 0.0) continue;
+      const VecD xi = p_.position[i];
+      const double ri = p_.radius[i];
+      for (std::uint32_t q = kb; q < ke; ++q) {
+        const Wall<Dim>& wall = walls_[nl_.wall_index[q]];
+        VecD nrm = VecD::Zero();
+        const double s = wall.gap(xi, nrm);
+        if (s >= ri) {
+          nl_.wall_history[q] = History{};
+          continue;
+        }
+        k.n = nrm;
+        k.overlap = ri - s;
+        k.r_eff = ri;
+        k.m_eff = p_.mass[i];
+        k.lever_i = ri;
+        k.lever_j = 0.0;
+        k.inv_mass_i = p_.inv_mass[i];
+        k.inv_mass_j = 0.0;
+        const VecD vrel = p_.velocity[i] - spin_cross(SpinD(ri * p_.spin[i]), k.n);
+        k.vn = vrel.dot(k.n);
+        k.vt = vrel - k.vn * k.n;
+        if constexpr (Law::has_rolling) k.w_rel = p_.spin[i];
+        VecD fij;
+        SpinD tii, tjj;
+        wall_law_.template evaluate<Track>(k, nl_.wall_history[q], dt, tally, fij, tii, tjj);
+        p_.force[i] += fij;
+        p_.torque[i] += tii;
+      }
+    }
+  }
+
+  // Effects' forces, local damping, then (Kick) the velocity update by dt/2 (Verlet) or dt and
+  // the drift (symplectic Euler, Drift).
+  template <bool Kick, bool Drift, class... Effects>
+  void finish(Effects&... effects) {
+    const std::size_t n = p_.size();
+    const std::size_t nb = blocks();
+    const bool track = settings_.track_energy && Kick;
+    if (track) block_acc_.assign(2 * nb, 0.0);
+    const double alpha = settings_.local_damping;
+    const double dt = dt_;
+    const double kick = Drift ? dt_ : 0.5 * dt_;
+    const double h = 0.5 * settings_.skin;
+    const double skin2 = settings_.skin * settings_.skin;
+    double md2 = 0.0;
+    std::size_t bad = std::numeric_limits<std::size_t>::max();
+    const std::ptrdiff_t nbb = static_cast<std::ptrdiff_t>(nb);
+    SINKHOLE_DEM_OMP(omp parallel for num_threads(threads_) if(threads_ > 1 && n > parallel_threshold) schedule(static) reduction(max: md2) reduction(min: bad))
+    for (std::ptrdiff_t b = 0; b < nbb; ++b) {
+      const std::size_t lo = static_cast<std::size_t>(b) * block;
+      const std::size_t hi = std::min(n, lo + block);
+      double diss = 0.0, work = 0.0;
+      for (std::size_t i = lo; i < hi; ++i) {
+        VecD& f = p_.force[i];
+        SpinD& t = p_.torque[i];
+        VecD& v = p_.velocity[i];
+        SpinD& w = p_.spin[i];
+        if constexpr (sizeof...(Effects) > 0) {
+          VecD fe = VecD::Zero();
+          SpinD te = zero_spin<Dim>();
+          (add_force_one(effects, i, fe, te), ...);
+          if (track) work += fe.dot(v) * dt + spin_dot(te, w) * dt;
+          f += fe;
+          t += te;
+        }
+        if (alpha > 0.0) {
+          for (int a = 0; a < Dim; ++a) {
+            const double fd = alpha * std::abs(f[a]);
+            const double s = v[a] > 0.0 ? 1.0 : (v[a] < 0.0 ? -1.0 : 0.0);
+            if (track) diss += fd * std::abs(v[a]) * dt;
+            f[a] -= fd * s;
+          }
+          if constexpr (Dim == 2) {
+            const double td = alpha * std::abs(t);
+            if (track) diss += td * std::abs(w) * dt;
+            t -= td * (w > 0.0 ? 1.0 : (w < 0.0 ? -1.0 : 0.0));
+          } else {
+            for (int a = 0; a < 3; ++a) {
+              const double td = alpha * std::abs(t[a]);
+              if (track) diss += td * std::abs(w[a]) * dt;
+              t[a] -= td * (w[a] > 0.0 ? 1.0 : (w[a] < 0.0 ? -1.0 : 0.0));
+            }
+          }
+        }
+        if (!f.allFinite() || !spin_finite(t)) bad = std::min(bad, i);
+        if constexpr (Kick) {
+          v += (kick * p_.inv_mass[i]) * f;
+          w += (kick * p_.inv_inertia[i]) * t;
+        }
+        if constexpr (Drift) {
+          const VecD dx = dt * v;
+          p_.position[i] += dx;
+          md2 = std::max(md2, (p_.position[i] - nl_.reference_position[i]).squaredNorm());
+          if (!(dx.squaredNorm() <= skin2) || !p_.position[i].allFinite()) bad = std::min(bad, i);
+        }
+      }
+      if (track) {
+        block_acc_[2 * static_cast<std::size_t>(b)] = diss;
+        block_acc_[2 * static_cast<std::size_t>(b) + 1] = work;
+      }
+    }
+    (void)h;
+    if constexpr (Drift) max_disp2_ = md2;
+    if (track)
+      for (std::size_t b = 0; b < nb; ++b) {
+        ledger_.dissipated_local += block_acc_[2 * b];
+        ledger_.external_work += block_acc_[2 * b + 1];
+      }
+    if (bad != std::numeric_limits<std::size_t>::max() && pending_error_.empty()) {
+      Fault fl{bad, 3};
+      if (!p_.force[bad].allFinite()) fl.what = 3;
+      else if (!spin_finite(p_.torque[bad])) fl.what = 4;
+      else if (!p_.velocity[bad].allFinite()) fl.what = 1;
+      else if (!p_.position[bad].allFinite()) fl.what = 2;
+      else fl.what = 6;
+      try {
+        throw_fault(fl, false);
+      } catch (const Error& e) {
+        pending_error_ = e.what();
+      }
+    }
+  }
+
+  void erode() {
+    bool any = false;
+    for (std::size_t w = 0; w < walls_.size(); ++w) any = any || walls_[w].erodes();
+    if (!any) return;
+    std::vector<std::pair<std::size_t, std::size_t>> hits;  // (grain index, wall)
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      for (std::size_t w = 0; w < walls_.size(); ++w)
+        if (walls_[w].erodes() && walls_[w].passed(p_.position[i])) {
+          hits.emplace_back(i, w);
+          break;
+        }
+    if (hits.empty()) return;
+    std::vector<std::size_t> to_remove;
+    for (const auto& [i, w] : hits) {
+      ErosionEvent<Dim> e;
+      e.time = time_;
+      e.step = step_;
+      e.id = p_.id[i];
+      e.tag = p_.tag[i];
+      e.radius = p_.radius[i];
+      e.volume = sphere_volume(p_.radius[i]);
+      e.mass = p_.mass[i];
+      e.position = p_.position[i];
+      e.velocity = p_.velocity[i];
+      e.wall = w;
+      erosion_log_.push_back(e);
+      const double ke = 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm() + 0.5 * p_.inertia[i] * spin_norm2(p_.spin[i]);
+      ErosionAction act = erosion_handler_ ? erosion_handler_(e, p_, i) : ErosionAction::remove;
+      if (act == ErosionAction::remove) {
+        to_remove.push_back(i);
+        ledger_.removed += ke;
+      } else {
+        const double ke2 = 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm() + 0.5 * p_.inertia[i] * spin_norm2(p_.spin[i]);
+        ledger_.removed += ke - ke2;
+      }
+      dirty_ = true;
+    }
+    for (auto it = to_remove.rbegin(); it != to_remove.rend(); ++it) p_.remove_at(*it);
+  }
+
+  template <class E>
+  void pre_force_one(E& e) {
+    if constexpr (HasPreForce<E, System>) e.pre_force(*this);
+  }
+  template <class E>
+  void post_step_one(E& e) {
+    if constexpr (HasPostStep<E, System>) e.post_step(*this);
+  }
+  template <class E>
+  void add_force_one(const E& e, std::size_t i, VecD& f, SpinD& t) const {
+    if constexpr (HasAddForce<E, Dim>) e.add_force(p_, i, f, t);
+  }
+};
+
+}  // namespace sinkhole::dem
