@@ -52,6 +52,22 @@ inline double bessel_j1_zero(int n) {
 
 inline constexpr int max_terms = 1000000;
 
+/// The first zeros of J1 and J0 at them, computed once (thread-safe static initialisation).
+struct BesselZeroTable {
+  static constexpr int size = 256;
+  double beta[size], j0[size];
+  BesselZeroTable() {
+    for (int i = 0; i < size; ++i) {
+      beta[i] = bessel_j1_zero(i + 1);
+      j0[i] = std::cyl_bessel_j(0.0, beta[i]);
+    }
+  }
+};
+inline const BesselZeroTable& bessel_zero_table() {
+  static const BesselZeroTable table;
+  return table;
+}
+
 /// Plane series on doubles: returns v / V_p; terms and tail bound through the references.
 inline double plane(double D, double W, double B, double x, double y, double tol, int& terms, double& bound) {
   const double ratio = W / D;
@@ -80,9 +96,11 @@ inline double axisymmetric(double D, double W, double B, double r, double y, dou
   const double Rb = 0.5 * W, a = 0.5 * D;
   const double gamma = B * y / (Rb * Rb);
   double sum = 1.0;
+  const auto& table = bessel_zero_table();
   for (int n = 1; n <= max_terms; ++n) {
-    const double beta = bessel_j1_zero(n);
-    const double j0b = std::cyl_bessel_j(0.0, beta);
+    const bool cached = n <= BesselZeroTable::size;
+    const double beta = cached ? table.beta[n - 1] : bessel_j1_zero(n);
+    const double j0b = cached ? table.j0[n - 1] : std::cyl_bessel_j(0.0, beta);
     const double cn = 2.0 * Rb * std::cyl_bessel_j(1.0, beta * a / Rb) / (a * beta * j0b * j0b);
     sum += cn * std::cyl_bessel_j(0.0, beta * r / Rb) * std::exp(-gamma * beta * beta);
     // |J1| <= 0.5819, |J0| <= 1, beta_k J0(beta_k)^2 >= 0.62 and beta_k > k pi, so
