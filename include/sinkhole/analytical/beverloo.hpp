@@ -8,7 +8,7 @@
 #include "../core/constants.hpp"
 #include "../core/error.hpp"
 #include "../core/units.hpp"
-#include "detail/number_text.hpp"
+#include "detail/check.hpp"
 
 namespace sinkhole::analytical {
 
@@ -36,19 +36,24 @@ struct BeverlooOrificeRate {
 };
 
 namespace detail {
-struct BeverlooCore { double mass, bulk_density, grain_density; bool in_range; };
+struct BeverlooCore {
+  double mass, bulk_density, grain_density;
+  bool in_range;
+};
 inline BeverlooCore beverloo_core(double exponent, units::length opening, units::length grain_diameter,
                                   units::density grain_density, double porosity, BeverlooConstants c, double g) {
   const double W0 = opening.value(), d = grain_diameter.value(), rho_s = grain_density.value();
-  require(W0 > 0.0, "opening W0 must be > 0");
-  require(d > 0.0, "grain diameter d_p must be > 0");
-  require(rho_s > 0.0, "grain density rho_s must be > 0");
-  require(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1)");
-  require(c.C > 0.0, "Beverloo C must be > 0");
-  require(c.k >= 0.0, "Beverloo k must be >= 0");
-  require(g > 0.0, "gravity g must be > 0");
-  require(W0 > c.k * d, "opening W0 = " + number_text(W0) + " m must be > k d_p = " + number_text(c.k * d) +
-                            " m (Eq. 5.8: no effective opening)");
+  detail::check(W0 > 0.0, "opening W0 must be > 0");
+  detail::check(d > 0.0, "grain diameter d_p must be > 0");
+  detail::check(rho_s > 0.0, "grain density rho_s must be > 0");
+  detail::check(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1)");
+  detail::check(c.C > 0.0, "Beverloo C must be > 0");
+  detail::check(c.k >= 0.0, "Beverloo k must be >= 0");
+  detail::check(g > 0.0, "gravity g must be > 0");
+  detail::check(W0 > c.k * d, [&] {
+    return "opening W0 = " + number_text(W0) + " m must be > k d_p = " + number_text(c.k * d) +
+           " m (Eq. 5.8: no effective opening)";
+  });
   const double rho_b = rho_s * (1.0 - porosity);
   const double mass = c.C * rho_b * std::sqrt(g) * std::pow(W0 - c.k * d, exponent);
   return {mass, rho_b, rho_s, d > 0.4e-3 && d < W0 / 6.0};
@@ -65,9 +70,9 @@ inline BeverlooSlotRate beverloo_slot(units::length opening, units::length grain
 }
 
 /// Eq. 2.17 = 5.8 with exponent 2.5: 3D orifice of diameter (or size) W0.
-inline BeverlooOrificeRate beverloo_orifice(units::length opening, units::length grain_diameter,
-                                            units::density grain_density, double porosity, BeverlooConstants c = {},
-                                            units::acceleration g = units::acceleration::from_value(constants::gravity)) {
+inline BeverlooOrificeRate beverloo_orifice(
+    units::length opening, units::length grain_diameter, units::density grain_density, double porosity,
+    BeverlooConstants c = {}, units::acceleration g = units::acceleration::from_value(constants::gravity)) {
   const auto r = detail::beverloo_core(2.5, opening, grain_diameter, grain_density, porosity, c, g.value());
   return {units::mass_rate::from_value(r.mass), units::volumetric_flow::from_value(r.mass / r.bulk_density),
           units::volumetric_flow::from_value(r.mass / r.grain_density), r.in_range};

@@ -6,7 +6,7 @@
 
 #include "../core/error.hpp"
 #include "../core/units.hpp"
-#include "detail/number_text.hpp"
+#include "detail/check.hpp"
 
 namespace sinkhole::analytical {
 
@@ -25,8 +25,8 @@ struct ErosionRatio {
 
 /// True when D/d_p < 3.1: an arch forms and no sand flows (Sec. 3.3.3).
 inline bool is_jammed(units::length defect_size, units::length grain_diameter) {
-  require(defect_size.value() > 0.0, "defect size D must be > 0");
-  require(grain_diameter.value() > 0.0, "grain diameter d_p must be > 0");
+  detail::check(defect_size.value() > 0.0, "defect size D must be > 0");
+  detail::check(grain_diameter.value() > 0.0, "grain diameter d_p must be > 0");
   return defect_size.value() / grain_diameter.value() < jamming_ratio;
 }
 
@@ -38,8 +38,8 @@ inline ErosionRatio erosion_ratio(units::length defect_size, units::length grain
   const double x = defect_size.value() / grain_diameter.value();
   if (jammed) return {x, 0.0, true, false};
   const bool beyond = x > erosion_ratio_fit_max;
-  require(!beyond || extrapolation == Extrapolation::allow,
-          "D/d_p = " + detail::number_text(x) + " must be <= 53.6, the fit range of Eq. 3.1");
+  detail::check(!beyond || extrapolation == Extrapolation::allow,
+                [&] { return "D/d_p = " + detail::number_text(x) + " must be <= 53.6, the fit range of Eq. 3.1"; });
   return {x, erosion_ratio_coefficient * std::log(x), false, beyond};
 }
 

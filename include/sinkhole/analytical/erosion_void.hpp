@@ -19,10 +19,10 @@
 // is centred on the defect; when the void apex reaches the top of that circle (cover h_s - r_pipe
 // = r_eq) the void has reached the defect and the model ends: `void-reached-defect`. With the
 // exact 2D form (Eq. 2.1) arccosh(h/r') -> 0 there and the inflow diverges: `inflow-singularity`.
-// The row of a void stop carries the rates of the last step (finite in every form). The small-opening forms would diverge only
-// at cover r_eq/2 (E8), which is never reached. `drained`: the water surface fell to the initial
-// sand surface (the end of the erosion stage, Sec. 2.1.1). The last step is shortened so that the
-// series ends exactly at the event; no value is ever infinite.
+// The row of a void stop carries the rates of the last step (finite in every form). The small-opening forms would
+// diverge only at cover r_eq/2 (E8), which is never reached. `drained`: the water surface fell to the initial sand
+// surface (the end of the erosion stage, Sec. 2.1.1). The last step is shortened so that the series ends exactly at the
+// event; no value is ever infinite.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,7 +32,7 @@
 #include "../core/constants.hpp"
 #include "../core/error.hpp"
 #include "../core/units.hpp"
-#include "detail/number_text.hpp"
+#include "detail/check.hpp"
 #include "erosion_ratio.hpp"
 #include "inflow.hpp"
 
@@ -44,9 +44,12 @@ enum class StopReason { void_reached_defect, inflow_singularity, drained };
 
 inline const char* to_string(StopReason r) {
   switch (r) {
-    case StopReason::void_reached_defect: return "void-reached-defect";
-    case StopReason::inflow_singularity: return "inflow-singularity";
-    case StopReason::drained: return "drained";
+    case StopReason::void_reached_defect:
+      return "void-reached-defect";
+    case StopReason::inflow_singularity:
+      return "inflow-singularity";
+    case StopReason::drained:
+      return "drained";
   }
   return "unknown";
 }
@@ -56,12 +59,12 @@ inline const char* to_string(StopReason r) {
 namespace detail {
 inline double repose_tangent(units::angle repose) {
   const double phi = repose.value();
-  require(phi > 0.0 && phi < constants::pi / 2.0, "repose angle phi must be in (0, 90) deg");
+  detail::check(phi > 0.0 && phi < constants::pi / 2.0, "repose angle phi must be in (0, 90) deg");
   return std::tan(phi);
 }
 inline void check_void_inputs(double porosity, units::length pipe_radius) {
-  require(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1)");
-  require(pipe_radius.value() >= 0.0, "pipe radius must be >= 0");
+  detail::check(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1)");
+  detail::check(pipe_radius.value() >= 0.0, "pipe radius must be >= 0");
 }
 }  // namespace detail
 
@@ -72,7 +75,7 @@ inline units::area void_solid_area_2d(units::length void_height, double porosity
                                       VoidShape shape = VoidShape::cone, units::length pipe_radius = {}) {
   detail::check_void_inputs(porosity, pipe_radius);
   const double t = detail::repose_tangent(repose), h = void_height.value();
-  require(h >= 0.0, "void height must be >= 0");
+  detail::check(h >= 0.0, "void height must be >= 0");
   const double rp = shape == VoidShape::truncated ? pipe_radius.value() : 0.0;
   return units::area::from_value(h * (2.0 * rp + h / t) * (1.0 - porosity));
 }
@@ -82,7 +85,7 @@ inline units::length void_height_2d(units::area eroded_solid, double porosity, u
                                     VoidShape shape = VoidShape::cone, units::length pipe_radius = {}) {
   detail::check_void_inputs(porosity, pipe_radius);
   const double t = detail::repose_tangent(repose), A = eroded_solid.value();
-  require(A >= 0.0, "eroded area must be >= 0");
+  detail::check(A >= 0.0, "eroded area must be >= 0");
   const double b = shape == VoidShape::truncated ? pipe_radius.value() * t : 0.0;
   return units::length::from_value(std::sqrt(t * A / (1.0 - porosity) + b * b) - b);
 }
@@ -94,7 +97,7 @@ inline units::volume void_solid_volume_3d(units::length void_height, double poro
                                           VoidShape shape = VoidShape::cone, units::length pipe_radius = {}) {
   detail::check_void_inputs(porosity, pipe_radius);
   const double t = detail::repose_tangent(repose), h = void_height.value();
-  require(h >= 0.0, "void height must be >= 0");
+  detail::check(h >= 0.0, "void height must be >= 0");
   const double rp = shape == VoidShape::truncated ? pipe_radius.value() : 0.0;
   const double R1 = rp + h / t;
   return units::volume::from_value(constants::pi * h / 3.0 * (R1 * R1 + R1 * rp + rp * rp) * (1.0 - porosity));
@@ -106,7 +109,7 @@ inline units::length void_height_3d(units::volume eroded_solid, double porosity,
                                     VoidShape shape = VoidShape::cone, units::length pipe_radius = {}) {
   detail::check_void_inputs(porosity, pipe_radius);
   const double t = detail::repose_tangent(repose), V = eroded_solid.value();
-  require(V >= 0.0, "eroded volume must be >= 0");
+  detail::check(V >= 0.0, "eroded volume must be >= 0");
   const double b = shape == VoidShape::truncated ? pipe_radius.value() * t : 0.0;
   return units::length::from_value(std::cbrt(3.0 * t * t * V / (constants::pi * (1.0 - porosity)) + b * b * b) - b);
 }
@@ -115,33 +118,33 @@ inline units::length void_height_3d(units::volume eroded_solid, double porosity,
 
 /// Ch. 3 slot experiment (Table 3.2); heights from the pipe centre.
 struct SlotErosionInput {
-  units::length grain_diameter;                // d_p
-  units::length defect_width;                  // D
-  units::length pipe_radius;                   // r
-  units::length sand_height_above_pipe_centre; // h_s^ini
-  units::length water_level_above_pipe_centre; // h_w^ini
-  double porosity;                             // n
-  units::angle repose_angle;                   // phi
-  units::length box_length;                    // L (Eq. 3.6)
-  units::hydraulic_conductivity conductivity;  // k
+  units::length grain_diameter;                 // d_p
+  units::length defect_width;                   // D
+  units::length pipe_radius;                    // r
+  units::length sand_height_above_pipe_centre;  // h_s^ini
+  units::length water_level_above_pipe_centre;  // h_w^ini
+  double porosity;                              // n
+  units::angle repose_angle;                    // phi
+  units::length box_length;                     // L (Eq. 3.6)
+  units::hydraulic_conductivity conductivity;   // k
   VoidShape shape = VoidShape::cone;
-  SlotInflowForm form = SlotInflowForm::small_opening;  // Eq. 3.3 as the thesis, or Eq. 2.1
+  SlotInflowForm form = SlotInflowForm::small_opening;   // Eq. 3.3 as the thesis, or Eq. 2.1
   units::time time_step = units::time::from_value(0.0);  // 0: automatic (about 400 steps)
   Extrapolation extrapolation = Extrapolation::forbid;   // of Eq. 3.1 beyond D/d_p = 53.6
 };
 
 /// Ch. 4 orifice experiment (Table 4.1); sand height from the pipe centre, water layer above the sand.
 struct OrificeErosionInput {
-  units::length grain_diameter;                // d_p
-  units::length defect_size;                   // D
-  units::length pipe_radius;                   // r_pipe
-  units::length sand_height_above_pipe_centre; // h_s^ini
-  units::length water_layer_above_sand;        // h_w^ini
-  double porosity;                             // n
-  units::angle repose_angle;                   // phi
-  units::length box_length;                    // L (Eq. 4.8)
-  units::length box_width;                     // W (Eq. 4.8)
-  units::hydraulic_conductivity conductivity;  // k
+  units::length grain_diameter;                 // d_p
+  units::length defect_size;                    // D
+  units::length pipe_radius;                    // r_pipe
+  units::length sand_height_above_pipe_centre;  // h_s^ini
+  units::length water_layer_above_sand;         // h_w^ini
+  double porosity;                              // n
+  units::angle repose_angle;                    // phi
+  units::length box_length;                     // L (Eq. 4.8)
+  units::length box_width;                      // W (Eq. 4.8)
+  units::hydraulic_conductivity conductivity;   // k
   VoidShape shape = VoidShape::cone;
   units::time time_step = units::time::from_value(0.0);  // 0: automatic (about 400 steps)
   Extrapolation extrapolation = Extrapolation::forbid;
@@ -151,22 +154,22 @@ struct OrificeErosionInput {
 template <class Flow, class Amount>
 struct TimelineSample {
   units::time time;
-  units::length void_height;                     // h_void
-  units::length sand_height_above_pipe_centre;   // apex of the void, h_s^m
-  units::length water_surface_above_pipe_centre; // h_w^m (2D) = h_s^ini + water layer (3D)
-  Flow water_rate;                               // q_w (2D, per unit length) or Q_w (3D)
-  Flow sand_rate;                                // solid-volume rate q_s or Q_s
-  Amount eroded_solid;                           // cumulative solid area (2D) or volume (3D)
+  units::length void_height;                      // h_void
+  units::length sand_height_above_pipe_centre;    // apex of the void, h_s^m
+  units::length water_surface_above_pipe_centre;  // h_w^m (2D) = h_s^ini + water layer (3D)
+  Flow water_rate;                                // q_w (2D, per unit length) or Q_w (3D)
+  Flow sand_rate;                                 // solid-volume rate q_s or Q_s
+  Amount eroded_solid;                            // cumulative solid area (2D) or volume (3D)
 };
 
 template <class Flow, class Amount>
 struct ErosionTimeline {
   std::vector<TimelineSample<Flow, Amount>> series;
-  units::time t_reach;     // time the timeline stops (void arrival, singularity, or drained)
+  units::time t_reach;  // time the timeline stops (void arrival, singularity, or drained)
   StopReason stop_reason;
-  double ratio;            // q_s/q_w of Eq. 3.1 (0 if jammed)
-  bool jammed;             // D/d_p < 3.1: no sand flows, the water drains
-  bool exceeds_box;        // the void's top width at the stop exceeds the box (the model ignores walls)
+  double ratio;      // q_s/q_w of Eq. 3.1 (0 if jammed)
+  bool jammed;       // D/d_p < 3.1: no sand flows, the water drains
+  bool exceeds_box;  // the void's top width at the stop exceeds the box (the model ignores walls)
 };
 
 using SlotErosionTimeline = ErosionTimeline<units::flow_per_width, units::area>;
@@ -176,7 +179,9 @@ using OrificeErosionTimeline = ErosionTimeline<units::volumetric_flow, units::vo
 
 namespace detail {
 
-struct TimelineRow { double t, h_void, apex, surface, q_w, q_s, amount; };
+struct TimelineRow {
+  double t, h_void, apex, surface, q_w, q_s, amount;
+};
 
 /// Explicit Euler in the thesis's form (rates at t_m, Eq. 3.5-3.6 / 4.7-4.8), with the last step
 /// cut to land on the first event.
@@ -188,7 +193,7 @@ std::vector<TimelineRow> integrate_timeline(double sand0, double surface0, doubl
   std::vector<TimelineRow> rows;
   double t = 0.0, amount = 0.0, h_void = 0.0, apex = sand0, surface = surface0;
   double qw = water_rate(apex, surface), qs = ratio * qw;
-  require(std::isfinite(qw) && qw > 0.0, "inflow is not positive at the initial state");
+  detail::check(std::isfinite(qw) && qw > 0.0, "inflow is not positive at the initial state");
   if (dt <= 0.0) {  // automatic: about 400 steps to the first event at the initial rates
     const double t_void = qs > 0.0 ? amount_stop / qs : std::numeric_limits<double>::infinity();
     const double t_drain = (surface0 - sand0) * drain_area / qw;
@@ -197,7 +202,8 @@ std::vector<TimelineRow> integrate_timeline(double sand0, double surface0, doubl
   rows.push_back({t, h_void, apex, surface, qw, qs, amount});
   drained = false;
   for (std::size_t step = 0;; ++step) {
-    require(step < max_steps, "time step dt = " + number_text(dt) + " s is too small: more than 1e6 steps");
+    detail::check(step < max_steps,
+                  [&] { return "time step dt = " + number_text(dt) + " s is too small: more than 1e6 steps"; });
     const double d_amount = qs * dt, d_surface = qw * dt / drain_area;
     constexpr double never = std::numeric_limits<double>::infinity();
     const double f_void = d_amount > 0.0 ? (amount_stop - amount) / d_amount : never;
@@ -233,8 +239,8 @@ ErosionTimeline<Flow, Amount> to_timeline(const std::vector<TimelineRow>& rows, 
                           units::length::from_value(r.apex), units::length::from_value(r.surface),
                           Flow::from_value(r.q_w), Flow::from_value(r.q_s), Amount::from_value(r.amount)});
   out.t_reach = units::time::from_value(rows.back().t);
-  out.stop_reason = drained ? StopReason::drained
-                            : (singular_end ? StopReason::inflow_singularity : StopReason::void_reached_defect);
+  out.stop_reason =
+      drained ? StopReason::drained : (singular_end ? StopReason::inflow_singularity : StopReason::void_reached_defect);
   out.ratio = ratio.ratio;
   out.jammed = ratio.jammed;
   out.exceeds_box = exceeds_box;
@@ -242,11 +248,11 @@ ErosionTimeline<Flow, Amount> to_timeline(const std::vector<TimelineRow>& rows, 
 }
 
 inline void check_common(double sand0, double rp, double box, double dt, double porosity) {
-  require(rp > 0.0, "pipe radius must be > 0");
-  require(sand0 > rp, "sand height (from the pipe centre) must be > pipe radius");
-  require(box > 0.0, "box length must be > 0");
-  require(dt >= 0.0, "time step dt must be >= 0 (0: automatic)");
-  require(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1)");
+  detail::check(rp > 0.0, "pipe radius must be > 0");
+  detail::check(sand0 > rp, "sand height (from the pipe centre) must be > pipe radius");
+  detail::check(box > 0.0, "box length must be > 0");
+  detail::check(dt >= 0.0, "time step dt must be >= 0 (0: automatic)");
+  detail::check(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1)");
 }
 
 }  // namespace detail
@@ -256,21 +262,26 @@ inline SlotErosionTimeline erosion_timeline_2d(const SlotErosionInput& in) {
   const double rp = in.pipe_radius.value(), sand0 = in.sand_height_above_pipe_centre.value();
   const double surface0 = in.water_level_above_pipe_centre.value(), L = in.box_length.value();
   detail::check_common(sand0, rp, L, in.time_step.value(), in.porosity);
-  require(surface0 > sand0, "water level h_w (from the pipe centre) must be > sand height h_s: free water must stand above the sand");
+  detail::check(
+      surface0 > sand0,
+      "water level h_w (from the pipe centre) must be > sand height h_s: free water must stand above the sand");
   const auto ratio = erosion_ratio(in.defect_width, in.grain_diameter, in.extrapolation);
   const double r_eq = equivalent_radius_2d(in.defect_width).value();
   const double apex_stop = rp + r_eq;
-  require(sand0 > apex_stop, "sand cover h_s - r must be > r' = D/(2 pi) = " + detail::number_text(r_eq) + " m");
+  detail::check(sand0 > apex_stop,
+                [&] { return "sand cover h_s - r must be > r' = D/(2 pi) = " + detail::number_text(r_eq) + " m"; });
   const double h_stop = sand0 - apex_stop;
-  const double amount_stop = void_solid_area_2d(units::length::from_value(h_stop), in.porosity, in.repose_angle,
-                                                in.shape, in.pipe_radius).value();
+  const double amount_stop =
+      void_solid_area_2d(units::length::from_value(h_stop), in.porosity, in.repose_angle, in.shape, in.pipe_radius)
+          .value();
   auto water_rate = [&](double apex, double surface) {
     const SlotInflow2D s{in.conductivity, in.pipe_radius, in.defect_width, units::length::from_value(apex),
                          units::length::from_value(surface)};
     return (in.form == SlotInflowForm::exact ? inflow_2d_exact(s) : inflow_2d_small_opening(s)).value();
   };
   auto height_of = [&](double amount) {
-    return void_height_2d(units::area::from_value(amount), in.porosity, in.repose_angle, in.shape, in.pipe_radius).value();
+    return void_height_2d(units::area::from_value(amount), in.porosity, in.repose_angle, in.shape, in.pipe_radius)
+        .value();
   };
   bool drained = false;
   const auto rows = detail::integrate_timeline(sand0, surface0, apex_stop, amount_stop, L, ratio.ratio,
@@ -278,8 +289,8 @@ inline SlotErosionTimeline erosion_timeline_2d(const SlotErosionInput& in) {
   const double t = std::tan(in.repose_angle.value());
   const double rp_top = in.shape == VoidShape::truncated ? rp : 0.0;
   const bool exceeds = 2.0 * (rp_top + rows.back().h_void / t) > L;
-  return detail::to_timeline<units::flow_per_width, units::area>(rows, drained, in.form == SlotInflowForm::exact,
-                                                                 ratio, exceeds);
+  return detail::to_timeline<units::flow_per_width, units::area>(rows, drained, in.form == SlotInflowForm::exact, ratio,
+                                                                 exceeds);
 }
 
 /// The 3D orifice timeline of Sec. 4.3.5 (Eq. 4.6, 4.1, 4.7-4.12 with E5/E6).
@@ -287,22 +298,26 @@ inline OrificeErosionTimeline erosion_timeline_3d(const OrificeErosionInput& in)
   const double rp = in.pipe_radius.value(), sand0 = in.sand_height_above_pipe_centre.value();
   const double layer0 = in.water_layer_above_sand.value(), L = in.box_length.value(), W = in.box_width.value();
   detail::check_common(sand0, rp, L, in.time_step.value(), in.porosity);
-  require(W > 0.0, "box width must be > 0");
-  require(layer0 > 0.0, "water layer h_w above the sand must be > 0");
+  detail::check(W > 0.0, "box width must be > 0");
+  detail::check(layer0 > 0.0, "water layer h_w above the sand must be > 0");
   const auto ratio = erosion_ratio(in.defect_size, in.grain_diameter, in.extrapolation);
   const double r_eq = equivalent_radius_3d(in.defect_size).value();
   const double apex_stop = rp + r_eq;
-  require(sand0 > apex_stop, "sand cover h_s - r_pipe must be > r = sqrt(2/pi) D = " + detail::number_text(r_eq) + " m");
+  detail::check(sand0 > apex_stop, [&] {
+    return "sand cover h_s - r_pipe must be > r = sqrt(2/pi) D = " + detail::number_text(r_eq) + " m";
+  });
   const double h_stop = sand0 - apex_stop;
-  const double amount_stop = void_solid_volume_3d(units::length::from_value(h_stop), in.porosity, in.repose_angle,
-                                                  in.shape, in.pipe_radius).value();
+  const double amount_stop =
+      void_solid_volume_3d(units::length::from_value(h_stop), in.porosity, in.repose_angle, in.shape, in.pipe_radius)
+          .value();
   auto water_rate = [&](double apex, double surface) {
     return inflow_3d({in.conductivity, in.pipe_radius, in.defect_size, units::length::from_value(apex),
                       units::length::from_value(surface - apex)})
         .value();
   };
   auto height_of = [&](double amount) {
-    return void_height_3d(units::volume::from_value(amount), in.porosity, in.repose_angle, in.shape, in.pipe_radius).value();
+    return void_height_3d(units::volume::from_value(amount), in.porosity, in.repose_angle, in.shape, in.pipe_radius)
+        .value();
   };
   bool drained = false;
   const auto rows = detail::integrate_timeline(sand0, sand0 + layer0, apex_stop, amount_stop, L * W, ratio.ratio,

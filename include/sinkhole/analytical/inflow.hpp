@@ -12,36 +12,40 @@
 #include "../core/constants.hpp"
 #include "../core/error.hpp"
 #include "../core/units.hpp"
-#include "detail/number_text.hpp"
+#include "detail/check.hpp"
 
 namespace sinkhole::analytical {
 
 /// 2D slot of width D on the crown of a pipe of radius r (Ch. 3, Fig. 3.13a).
 struct SlotInflow2D {
-  units::hydraulic_conductivity conductivity;  // k
-  units::length pipe_radius;                   // r
-  units::length defect_width;                  // D (slot width)
-  units::length sand_height_above_pipe_centre; // h_s
-  units::length water_level_above_pipe_centre; // h_w
+  units::hydraulic_conductivity conductivity;   // k
+  units::length pipe_radius;                    // r
+  units::length defect_width;                   // D (slot width)
+  units::length sand_height_above_pipe_centre;  // h_s
+  units::length water_level_above_pipe_centre;  // h_w
 };
 
 /// Radius of the equivalent drain circle of a 2D slot: r' = D/(2 pi) (perimeter = D, Eq. 2.1).
 inline units::length equivalent_radius_2d(units::length defect_width) {
-  require(defect_width.value() > 0.0, "defect width D must be > 0");
+  detail::check(defect_width.value() > 0.0, "defect width D must be > 0");
   return defect_width / (2.0 * constants::pi);
 }
 
 namespace detail {
-struct SlotGeometry { double k, r_open, h, head; };  // h = h_s - r (cover), head = h_w - r
+struct SlotGeometry {
+  double k, r_open, h, head;
+};  // h = h_s - r (cover), head = h_w - r
 inline SlotGeometry slot_geometry(const SlotInflow2D& in) {
   const double k = in.conductivity.value(), r = in.pipe_radius.value();
   const double hs = in.sand_height_above_pipe_centre.value(), hw = in.water_level_above_pipe_centre.value();
-  require(k > 0.0, "permeability k must be > 0");
-  require(r > 0.0, "pipe radius r must be > 0");
+  detail::check(k > 0.0, "permeability k must be > 0");
+  detail::check(r > 0.0, "pipe radius r must be > 0");
   const double r_open = equivalent_radius_2d(in.defect_width).value();
-  require(hs > r, "sand height h_s (from the pipe centre) must be > pipe radius r");
-  require(hw >= hs, "water level h_w (" + number_text(hw) + " m) must be >= sand height h_s (" + number_text(hs) +
-                        " m): the model needs free water above the sand (both from the pipe centre)");
+  detail::check(hs > r, "sand height h_s (from the pipe centre) must be > pipe radius r");
+  detail::check(hw >= hs, [&] {
+    return "water level h_w (" + number_text(hw) + " m) must be >= sand height h_s (" + number_text(hs) +
+           " m): the model needs free water above the sand (both from the pipe centre)";
+  });
   return {k, r_open, hs - r, hw - r};
 }
 }  // namespace detail
@@ -53,8 +57,10 @@ inline SlotGeometry slot_geometry(const SlotInflow2D& in) {
 /// Domain: r' < h_s - r (the drain circle lies below the sand surface; arccosh -> 0 at r' = h).
 inline units::flow_per_width inflow_2d_exact(const SlotInflow2D& in) {
   const auto g = detail::slot_geometry(in);
-  require(g.r_open < g.h, "r' = D/(2 pi) = " + detail::number_text(g.r_open) + " m must be < h_s - r = " +
-                              detail::number_text(g.h) + " m (Eq. 2.1)");
+  detail::check(g.r_open < g.h, [&] {
+    return "r' = D/(2 pi) = " + detail::number_text(g.r_open) + " m must be < h_s - r = " + detail::number_text(g.h) +
+           " m (Eq. 2.1)";
+  });
   // a = h - sqrt(h^2 - r'^2), written without the cancellation for small r'/h.
   const double a = g.r_open * g.r_open / (g.h + std::sqrt(g.h * g.h - g.r_open * g.r_open));
   const double r2 = g.r_open * g.r_open, a2 = a * a;
@@ -69,8 +75,10 @@ inline units::flow_per_width inflow_2d_exact(const SlotInflow2D& in) {
 /// Domain: r' <= h_s - r (beyond it the equivalent circle pierces the sand surface).
 inline units::flow_per_width inflow_2d_small_opening(const SlotInflow2D& in) {
   const auto g = detail::slot_geometry(in);
-  require(g.r_open <= g.h, "r' = D/(2 pi) = " + detail::number_text(g.r_open) + " m must be <= h_s - r = " +
-                               detail::number_text(g.h) + " m (Eq. 3.3)");
+  detail::check(g.r_open <= g.h, [&] {
+    return "r' = D/(2 pi) = " + detail::number_text(g.r_open) + " m must be <= h_s - r = " + detail::number_text(g.h) +
+           " m (Eq. 3.3)";
+  });
   const double q = 2.0 * constants::pi * g.k * g.head / std::log(2.0 * g.h / g.r_open);
   return units::flow_per_width::from_value(q);
 }
@@ -79,31 +87,35 @@ inline units::flow_per_width inflow_2d_small_opening(const SlotInflow2D& in) {
 /// from the pipe centre (h_s - r_pipe is the cover over the orifice, Eq. 4.5); the water layer
 /// is the free water above the sand surface.
 struct OrificeInflow3D {
-  units::hydraulic_conductivity conductivity;  // k
-  units::length pipe_radius;                   // r_pipe
-  units::length defect_size;                   // D (side of the square orifice)
-  units::length sand_height_above_pipe_centre; // h_s
-  units::length water_layer_above_sand;        // h_w (Ch. 4)
+  units::hydraulic_conductivity conductivity;   // k
+  units::length pipe_radius;                    // r_pipe
+  units::length defect_size;                    // D (side of the square orifice)
+  units::length sand_height_above_pipe_centre;  // h_s
+  units::length water_layer_above_sand;         // h_w (Ch. 4)
 };
 
 /// Equivalent opening of the square orifice as printed in Sec. 4.3.5: r = sqrt(2/pi) D (ERRATA E7:
 /// it differs from the 2D r' = D/(2 pi); kept as printed).
 inline units::length equivalent_radius_3d(units::length defect_size) {
-  require(defect_size.value() > 0.0, "defect size D must be > 0");
+  detail::check(defect_size.value() > 0.0, "defect size D must be > 0");
   return std::sqrt(2.0 / constants::pi) * defect_size;
 }
 
 namespace detail {
-struct OrificeGeometry { double k, r, cover, head; };
+struct OrificeGeometry {
+  double k, r, cover, head;
+};
 inline OrificeGeometry orifice_geometry(const OrificeInflow3D& in) {
   const double k = in.conductivity.value(), rp = in.pipe_radius.value();
   const double hs = in.sand_height_above_pipe_centre.value(), layer = in.water_layer_above_sand.value();
-  require(k > 0.0, "permeability k must be > 0");
-  require(rp > 0.0, "pipe radius r_pipe must be > 0");
-  require(layer >= 0.0, "water layer h_w above the sand must be >= 0");
+  detail::check(k > 0.0, "permeability k must be > 0");
+  detail::check(rp > 0.0, "pipe radius r_pipe must be > 0");
+  detail::check(layer >= 0.0, "water layer h_w above the sand must be >= 0");
   const double r = equivalent_radius_3d(in.defect_size).value();
-  require(r <= hs - rp, "r = sqrt(2/pi) D = " + number_text(r) + " m must be <= h_s - r_pipe = " +
-                            number_text(hs - rp) + " m (Eq. 4.5)");
+  detail::check(r <= hs - rp, [&] {
+    return "r = sqrt(2/pi) D = " + number_text(r) + " m must be <= h_s - r_pipe = " + number_text(hs - rp) +
+           " m (Eq. 4.5)";
+  });
   return {k, r, hs - rp, hs - rp + layer};
 }
 }  // namespace detail
@@ -132,13 +144,16 @@ inline units::velocity opening_water_velocity(units::hydraulic_conductivity cond
                                               units::length water_layer_above_sand) {
   const double k = conductivity.value(), D = opening_width.value();
   const double hs = sand_cover_above_opening.value(), hw = water_layer_above_sand.value();
-  require(k > 0.0, "permeability k must be > 0");
-  require(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1)");
-  require(D > 0.0, "opening width D must be > 0");
-  require(hw >= 0.0, "water layer h_w above the sand must be >= 0");
-  require(D / (2.0 * constants::pi) <= hs, "D/(2 pi) = " + detail::number_text(D / (2.0 * constants::pi)) +
-                                               " m must be <= sand cover h_s = " + detail::number_text(hs) + " m (Eq. 7.13)");
-  return units::velocity::from_value(2.0 * constants::pi * k * (hs + hw) / (porosity * D * std::log(4.0 * constants::pi * hs / D)));
+  detail::check(k > 0.0, "permeability k must be > 0");
+  detail::check(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1)");
+  detail::check(D > 0.0, "opening width D must be > 0");
+  detail::check(hw >= 0.0, "water layer h_w above the sand must be >= 0");
+  detail::check(D / (2.0 * constants::pi) <= hs, [&] {
+    return "D/(2 pi) = " + detail::number_text(D / (2.0 * constants::pi)) +
+           " m must be <= sand cover h_s = " + detail::number_text(hs) + " m (Eq. 7.13)";
+  });
+  return units::velocity::from_value(2.0 * constants::pi * k * (hs + hw) /
+                                     (porosity * D * std::log(4.0 * constants::pi * hs / D)));
 }
 
 }  // namespace sinkhole::analytical

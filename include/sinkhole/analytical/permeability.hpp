@@ -7,7 +7,7 @@
 #include "../core/constants.hpp"
 #include "../core/error.hpp"
 #include "../core/units.hpp"
-#include "detail/number_text.hpp"
+#include "detail/check.hpp"
 
 namespace sinkhole::analytical {
 
@@ -19,21 +19,22 @@ inline units::unit_weight water_unit_weight() {
 
 /// Void ratio e = n/(1 - n) of a porosity n in (0, 1).
 inline double void_ratio(double porosity) {
-  require(porosity > 0.0 && porosity < 1.0, "porosity n must be in (0, 1), got " + detail::number_text(porosity));
+  detail::check(porosity > 0.0 && porosity < 1.0,
+                [&] { return "porosity n must be in (0, 1), got " + detail::number_text(porosity); });
   return porosity / (1.0 - porosity);
 }
 
 /// f(e) = e^3/(1 + e), the void-ratio dependence of Kozeny–Carman (Sec. 5.2.3).
 inline double kozeny_carman_void_function(double void_ratio_e) {
-  require(void_ratio_e > 0.0, "void ratio e must be > 0");
+  detail::check(void_ratio_e > 0.0, "void ratio e must be > 0");
   return void_ratio_e * void_ratio_e * void_ratio_e / (1.0 + void_ratio_e);
 }
 
 /// The constants of Eq. 3.4 for sand (Lambe and Whitman): shape factor C_s = 2.5 and
 /// tortuosity T = sqrt(2); the specific surface is S_s = 6/d_p (spheres).
 struct KozenyCarmanConstants {
-  double shape_factor = 2.5;                 // C_s
-  double tortuosity = 1.4142135623730951;    // T
+  double shape_factor = 2.5;               // C_s
+  double tortuosity = 1.4142135623730951;  // T
 };
 
 /// Kozeny–Carman hydraulic conductivity, Eq. 3.4 (= 7.14 with the default constants):
@@ -44,10 +45,10 @@ inline units::hydraulic_conductivity kozeny_carman(
     units::dynamic_viscosity viscosity = units::dynamic_viscosity::from_value(constants::water_viscosity),
     KozenyCarmanConstants c = {}) {
   const double d = grain_diameter.value();
-  require(d > 0.0, "grain diameter d_p must be > 0");
-  require(gamma_w.value() > 0.0, "unit weight gamma_w must be > 0");
-  require(viscosity.value() > 0.0, "viscosity mu must be > 0");
-  require(c.shape_factor > 0.0 && c.tortuosity > 0.0, "shape factor C_s and tortuosity T must be > 0");
+  detail::check(d > 0.0, "grain diameter d_p must be > 0");
+  detail::check(gamma_w.value() > 0.0, "unit weight gamma_w must be > 0");
+  detail::check(viscosity.value() > 0.0, "viscosity mu must be > 0");
+  detail::check(c.shape_factor > 0.0 && c.tortuosity > 0.0, "shape factor C_s and tortuosity T must be > 0");
   const double e = void_ratio(porosity);
   const double specific_surface = 6.0 / d;  // S_s for spheres
   const double k = gamma_w.value() / viscosity.value() * kozeny_carman_void_function(e) /
@@ -59,7 +60,7 @@ inline units::hydraulic_conductivity kozeny_carman(
 /// k = k0 f(e)/f(e0), f(e) = e^3/(1+e) (Sec. 5.2.3; k0 = 0.025 m/s in Ch. 5, 0.074 m/s in Ch. 7).
 inline units::hydraulic_conductivity permeability_at_porosity(units::hydraulic_conductivity k0,
                                                               double reference_porosity, double porosity) {
-  require(k0.value() > 0.0, "reference permeability k0 must be > 0");
+  detail::check(k0.value() > 0.0, "reference permeability k0 must be > 0");
   const double f0 = kozeny_carman_void_function(void_ratio(reference_porosity));
   const double f = kozeny_carman_void_function(void_ratio(porosity));
   return units::hydraulic_conductivity::from_value(k0.value() * f / f0);
