@@ -100,7 +100,17 @@ TEST_CASE("lambert_w0_plus_one_keeps_relative_precision_at_the_branch_point") {
   // For q -> 0, 1 + W0 ~ sqrt(2 q): computing 1 + lambert_w0(x) would lose every digit.
   const double q = 1e-24, p = std::sqrt(2.0 * q);
   CHECK(lambert_w0_plus_one(q) == doctest::Approx(p - p * p / 3.0).epsilon(1e-14));
-  // Continuity across the switch between series and iteration (p = 1e-2).
-  const double q0 = 0.5e-4;
-  CHECK(lambert_w0_plus_one(q0 * (1 - 1e-9)) == doctest::Approx(lambert_w0_plus_one(q0 * (1 + 1e-9))).epsilon(1e-8));
+  // Continuity across the switches between series, Halley on 1 + W and W itself (p = 0.1, 1).
+  for (double q0 : {0.005, 0.5}) {
+    CAPTURE(q0);
+    CHECK(lambert_w0_plus_one(q0 * (1 - 1e-12)) == doctest::Approx(lambert_w0_plus_one(q0 * (1 + 1e-12))).epsilon(1e-11));
+  }
+  // Each branch satisfies (u - 1) e^(u - 1) = x = (q - 1)/e to rounding: (1 - u) e^u = 1 - q.
+  for (double q : {1e-6, 1e-3, 0.004, 0.01, 0.1, 0.3, 0.49, 0.6, 2.0}) {
+    const double u = lambert_w0_plus_one(q);
+    CAPTURE(q);
+    const double em1 = std::expm1(u);
+    const double rounding = 8.0 * std::numeric_limits<double>::epsilon() * (u + std::abs(em1) * (1.0 + u) + q);
+    CHECK(std::abs(em1 - u - u * em1 + q) <= rounding);
+  }
 }

@@ -93,10 +93,26 @@ inline double lambert_w0(double x) {
 
 /// 1 + W0(x) for x = (q - 1)/e, taking q = 1 + e x >= 0 directly so that the result keeps full
 /// relative precision near the branch point (where 1 + W0 ~ sqrt(2 q)). Throws for q < 0.
+/// Method: the 12-term branch series for p = sqrt(2q) < 0.1 (truncation < 1e-15 relative);
+/// for 0.1 <= p < 1, Halley iteration on u = 1 + W0 itself, F(u) = (1 - u) e^u - 1 + q
+/// = expm1(u) - u - u expm1(u) + q (no cancellation of O(1) terms), from the series start;
+/// for p >= 1, 1 + lambert_w0(x) (1 + W0 >= 0.6 there, no cancellation).
 inline double lambert_w0_plus_one(double q) {
   require(std::isfinite(q) && q >= 0.0, "lambert_w0_plus_one: q = 1 + e x must be finite and >= 0");
   const double p = std::sqrt(2.0 * q);
-  if (p < 1e-2) return lambert_w0_branch_series_plus_one(p, 12);
+  if (p < 0.1) return lambert_w0_branch_series_plus_one(p, 12);
+  if (p < 1.0) {
+    double u = lambert_w0_branch_series_plus_one(p, 6);
+    for (int it = 0; it < 20; ++it) {
+      const double em1 = std::expm1(u), eu = em1 + 1.0;
+      const double F = em1 - u - u * em1 + q;
+      const double dF = -u * eu, d2F = -(1.0 + u) * eu;
+      const double step = (F / dF) / (1.0 - F * d2F / (2.0 * dF * dF));
+      u -= step;
+      if (std::abs(step) <= 2.0 * std::numeric_limits<double>::epsilon() * u) break;
+    }
+    return u;
+  }
   return 1.0 + lambert_w0((q - 1.0) * lambert_detail::inv_e);
 }
 
