@@ -25,21 +25,29 @@ namespace sinkhole::accuracy_cost {
 struct KnobOptions {
   std::filesystem::path out_dir = "results/accuracy_cost";
   bool quick = false;
-  double min_time() const { return quick ? 0.005 : 0.05; }  // seconds of repetition per point
+  double min_time() const { return quick ? 0.002 : 0.02; }  // seconds per timing trial (5 trials)
 };
 
-/// Wall seconds per call of f, repeated until at least min_time has passed.
+/// Wall seconds per call of f: the call is repeated until at least min_time has passed, five
+/// times over, and the fastest of the five is kept (robust against other jobs on a shared machine).
 inline double seconds_per_call(const std::function<double()>& f, double min_time) {
   using clock = std::chrono::steady_clock;
   volatile double sink = 0.0;
   std::size_t reps = 1;
-  for (;;) {
+  double best = 0.0;
+  for (int trial = 0; trial < 5;) {
     const auto t0 = clock::now();
     for (std::size_t i = 0; i < reps; ++i) sink = sink + f();
     const double dt = std::chrono::duration<double>(clock::now() - t0).count();
-    if (dt >= min_time) return dt / static_cast<double>(reps);
-    reps *= dt > 0.0 ? std::max<std::size_t>(2, static_cast<std::size_t>(1.5 * min_time / dt)) : 10;
+    if (dt < min_time) {
+      reps *= dt > 0.0 ? std::max<std::size_t>(2, static_cast<std::size_t>(1.5 * min_time / dt)) : 10;
+      continue;
+    }
+    const double per_call = dt / static_cast<double>(reps);
+    if (trial == 0 || per_call < best) best = per_call;
+    ++trial;
   }
+  return best;
 }
 
 class CsvWriter {
