@@ -43,7 +43,6 @@ struct Scene {
   double kn = 0, kt = 0, mu = 0, gamma = 0, skin = 0, g = 0;
   double orifice_side = 0;
   long sample_every = 0;
-  double exit_below = 0;
 };
 
 double quantity(const toml::value& table, const std::string& key, const ut::Dimension& dim,
@@ -83,7 +82,6 @@ Scene read_scene(const std::string& path) {
     s.orifice_side = quantity(o, "side", ut::length_dim, path + " [orifice]");
     const auto& d = toml::find(root, "discharge");
     s.sample_every = toml::find<long>(d, "sample_every");
-    s.exit_below = quantity(d, "exit_below", ut::length_dim, path + " [discharge]");
   }
   return s;
 }
@@ -169,7 +167,10 @@ int run(const Scene& s, const Options& o) {
       const VecD centre(0.5 * data.xhi, 0.5 * data.yhi, 0.0);
       auto floor = dem::Wall<3>::floor_with_orifice(
           0.0, centre, dem::Defect{dem::DefectShape::square, s.orifice_side});
-      floor.set_erodes(false);  // grains fall on to exit_below, as in the peers
+      // A grain leaves (is eroded) when its centre crosses the floor plane through the hole. The
+      // floor is a half-space outside the hole, so a grain must not linger below it (it would be
+      // pushed back up through the plane); the peers' zero-thickness floors let grains fall on to
+      // z = -10 mm instead.
       sys.add_wall(floor);
     } else {
       throw Error("the hopper scene is 3D only");
@@ -197,19 +198,12 @@ int run(const Scene& s, const Options& o) {
     std::printf("%ld %.10g %zu %.10g %.10g %.10g\n", step, step * s.dt, p.size(),
                 sys.energy().kinetic_translational, top(), mass0 - above);
   };
-  // Grains that fell below exit_below leave the system (the peers' box bottom, lost atoms).
-  auto remove_fallen = [&] {
-    auto& p = sys.particles();
-    for (std::size_t i = p.size(); i-- > 0;)
-      if (p.position[i][up] < s.exit_below) sys.remove_grain_at(i);
-  };
 
   const auto t0 = std::chrono::steady_clock::now();
   if (hopper) {
     sample(0);
     for (long k = 1; k <= steps; ++k) {
       sys.step(gravity);
-      if (k % 100 == 0) remove_fallen();
       if (k % every == 0 || k == steps) sample(k);
     }
   } else {
