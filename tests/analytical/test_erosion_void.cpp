@@ -182,3 +182,45 @@ TEST_CASE("timeline_rejects_a_state_outside_the_model") {
   in4.time_step = u::time::from_value(1e-6);
   CHECK_THROWS_WITH_AS((void)erosion_timeline_3d(in4), doctest::Contains("too small"), Error);
 }
+
+TEST_CASE("timelines_over_random_inputs_are_finite_or_a_domain_error") {
+  // A fixed-seed sweep over wide ranges (including the exact 2D form, truncated voids, tiny and
+  // huge boxes): every call either throws sinkhole::Error or returns finite, monotone series.
+  unsigned state = 12345u;
+  auto uniform = [&](double lo, double hi) {
+    state = state * 1664525u + 1013904223u;
+    return lo + (hi - lo) * (state >> 8) / double(1u << 24);
+  };
+  int finished = 0, rejected = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double dp = uniform(0.1e-3, 3e-3), D = dp * uniform(1.0, 60.0), rp = uniform(5e-3, 0.3);
+    const double hs = rp + uniform(0.0, 0.5), water = uniform(-0.05, 0.4), n = uniform(0.2, 0.6);
+    const double box = std::pow(10.0, uniform(-1.5, 2.0));
+    const auto k = u::hydraulic_conductivity::from_value(std::pow(10.0, uniform(-5.0, -1.0)));
+    const auto phi = u::angle::from_value(uniform(20.0, 45.0) * pi / 180.0);
+    const auto shape = i % 3 == 0 ? VoidShape::truncated : VoidShape::cone;
+    try {
+      if (i % 2 == 0) {
+        SlotErosionInput in{u::length::from_value(dp), u::length::from_value(D), u::length::from_value(rp),
+                            u::length::from_value(hs), u::length::from_value(hs + water), n, phi,
+                            u::length::from_value(box), k, shape};
+        if (i % 4 == 0) in.form = SlotInflowForm::exact;
+        const auto tl = erosion_timeline_2d(in);
+        CHECK(all_finite(tl));
+        CHECK(tl.series.back().sand_height_above_pipe_centre.value() >= rp);
+      } else {
+        const OrificeErosionInput in{u::length::from_value(dp), u::length::from_value(D), u::length::from_value(rp),
+                                     u::length::from_value(hs), u::length::from_value(water), n, phi,
+                                     u::length::from_value(box), u::length::from_value(box * 0.6), k, shape};
+        const auto tl = erosion_timeline_3d(in);
+        CHECK(all_finite(tl));
+        CHECK(tl.series.back().sand_height_above_pipe_centre.value() >= rp);
+      }
+      ++finished;
+    } catch (const Error&) {
+      ++rejected;
+    }
+  }
+  CHECK(finished > 100);
+  CHECK(rejected > 10);
+}

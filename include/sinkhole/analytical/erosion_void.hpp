@@ -208,13 +208,15 @@ std::vector<TimelineRow> integrate_timeline(double sand0, double surface0, doubl
     constexpr double never = std::numeric_limits<double>::infinity();
     const double f_void = d_amount > 0.0 ? (amount_stop - amount) / d_amount : never;
     const double f_drain = (surface - sand0) / d_surface;
-    const bool stop_void = f_void <= 1.0 && f_void <= f_drain;
+    bool stop_void = f_void <= 1.0 && f_void <= f_drain;
     const bool stop_drain = !stop_void && f_drain <= 1.0;
     const double f = stop_void ? f_void : (stop_drain ? f_drain : 1.0);
     t += f * dt;
     amount = stop_void ? amount_stop : amount + f * d_amount;
     surface = stop_drain ? sand0 : surface - f * d_surface;
     h_void = stop_void ? sand0 - apex_stop : height_of(amount);
+    // A step that ends within rounding of the stop level is the stop (never evaluate past it).
+    if (!stop_void && sand0 - h_void <= apex_stop) stop_void = true, h_void = sand0 - apex_stop;
     apex = stop_void ? apex_stop : sand0 - h_void;
     if (stop_void || stop_drain) {
       // The void stop row keeps the rates of the last step (the exact form is singular there).
