@@ -120,12 +120,14 @@ TEST_CASE("polar_defect_head_field_and_flow_for_the_figure") {
       h << '\n';
     }
     std::ofstream v(std::string(dump_dir()) + "/darcy_polar_velocity.dat");
-    v << "# x y qx qy |q| (superficial, m/s)\n";
-    for (int j = 0; j < g.cells(1); j += 3)
-      for (int i = 0; i < g.cells(0); i += 3) {
+    v << "# x y qx qy |q| (superficial, m/s), one block per theta row\n";
+    for (int j = 0; j < g.cells(1); ++j) {
+      for (int i = 0; i < g.cells(0); ++i) {
         const auto c = g.index({i, j});
         const auto x = g.cell_centre_cartesian(c);
         v << x[0] << ' ' << x[1] << ' ' << q[c][0] << ' ' << q[c][1] << ' ' << q[c].norm() << '\n';
       }
+      v << '\n';
+    }
   }
 }

@@ -185,3 +185,26 @@ TEST_CASE("implicit_steps_relax_to_the_steady_solution") {
   CHECK(flow.patch_outflow(flow.boundary().find("slot")) ==
         doctest::Approx(steady.patch_outflow(steady.boundary().find("slot"))).epsilon(1e-8));
 }
+
+TEST_CASE("precomputed_b1_rows_equal_the_direct_eq_b1_bracket") {
+  // the explicit solver's affine rows (ghosts folded in) against the direct evaluation of B.1
+  auto g = Grid<Polar>(Polar(Vec<2>(0, 0.1)), {graded_edges(0.025, 0.3, 12, 1.1), uniform_edges(0, pi, 16)});
+  Flow<Polar> flow(g, 0.074);
+  flow.boundary().add_head("surface", {0, true}, 0.45);
+  flow.boundary().add_flux("inflow", {1, false}, 1e-3, [](const Vec<2>&) { return true; });
+  flow.boundary().add_defect("slot", {0, false}, [](const Vec<2>& x) { return std::abs(x[0]) < 0.004; });
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto& f = flow.fields();
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    f.head[c] = u(rng);
+    f.conductivity[0][c] = 0.01 + u(rng);
+    f.conductivity[1][c] = 0.01 + u(rng);
+    f.source[c] = u(rng) - 0.5;
+  }
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    const auto row = detail::b1_row(g, f, flow.boundary(), c);
+    const double direct = detail::b1_rate(g, f, flow.boundary(), f.head, c);
+    CHECK(detail::b1_row_rate(row, f.head.data()) == doctest::Approx(direct).epsilon(1e-10).scale(std::abs(direct) + 1));
+  }
+}

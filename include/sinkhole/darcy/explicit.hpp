@@ -21,7 +21,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <array>
+#include <cstdint>
+#include <limits>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include "../core/constants.hpp"
@@ -104,6 +108,82 @@ double b1_rate(const Grid<Coord>& g, const Fields<Coord::dim>& f, const Boundary
   return rate;
 }
 
+/// Eq. B.1's bracket at cell c as an affine form of the heads: rate = constant + w_self phi_c +
+/// sum_s w[s] phi[nb[s]] (ghost cells folded into w_self and constant). Same arithmetic as
+/// b1_rate, precomputed once per call of advance_explicit.
+template <int Dim>
+struct B1Row {
+  std::size_t c = 0;
+  double w_self = 0.0, constant = 0.0;
+  std::array<std::size_t, 2 * Dim> nb{};
+  std::array<double, 2 * Dim> w{};
+};
+
+template <class Coord>
+B1Row<Coord::dim> b1_row(const Grid<Coord>& g, const Fields<Coord::dim>& f, const BoundaryConditions<Coord>& bc,
+                         std::size_t c) {
+  B1Row<Coord::dim> row;
+  row.c = c;
+  row.constant = f.source[c];
+  const auto pc = g.cell_centre(c);
+  for (int a = 0; a < Coord::dim; ++a) {
+    double d[2];
+    axis_spacings(g, c, a, d[0], d[1]);
+    const double k = f.conductivity[a][c];
+    // neighbour s = 0 (minus), 1 (plus): phi_s = ga * phi_c + gb (ghost) or phi[nb]
+    double kn[2], ga[2] = {0, 0}, gb[2] = {0, 0};
+    std::size_t nb[2] = {Grid<Coord>::npos, Grid<Coord>::npos};
+    for (int s = 0; s < 2; ++s) {
+      const Side side{a, s == 1};
+      const int i = g.index_along(c, a);
+      const bool inside = side.high ? i + 1 < g.cells(a) : i > 0;
+      if (inside) {
+        nb[s] = side.high ? c + g.stride(a) : c - g.stride(a);
+        kn[s] = f.conductivity[a][nb[s]];
+        continue;
+      }
+      kn[s] = k;
+      ga[s] = 1.0;  // impermeable
+      const int id = bc.patch_of(c, side);
+      if (id < 0 || g.face_area(c, side) <= 0.0) continue;
+      const Patch& p = bc.patch(id);
+      const double v = bc.face_value(c, side);
+      if (p.kind == BoundaryKind::head) {
+        ga[s] = -1.0;
+        gb[s] = 2.0 * v;
+      } else if (p.kind == BoundaryKind::flux && k > 0.0) {
+        gb[s] = d[s] * v / k;
+      }
+    }
+    const double sum = d[0] + d[1];
+    const double dk = (kn[1] - kn[0]) / sum;
+    const double first = (dk + g.coord().divergence_coefficient(a, pc) * k) / sum;
+    const double wp = first + 2.0 * k / (d[1] * sum);
+    const double wm = -first + 2.0 * k / (d[0] * sum);
+    row.w_self += -2.0 * k / (d[1] * sum) - 2.0 * k / (d[0] * sum);
+    const double wn[2] = {wm, wp};
+    for (int s = 0; s < 2; ++s) {
+      if (nb[s] != Grid<Coord>::npos) {
+        row.nb[static_cast<std::size_t>(2 * a + s)] = nb[s];
+        row.w[static_cast<std::size_t>(2 * a + s)] = wn[s];
+      } else {
+        row.nb[static_cast<std::size_t>(2 * a + s)] = c;
+        row.w[static_cast<std::size_t>(2 * a + s)] = 0.0;
+        row.w_self += wn[s] * ga[s];
+        row.constant += wn[s] * gb[s];
+      }
+    }
+  }
+  return row;
+}
+
+template <int Dim>
+inline double b1_row_rate(const B1Row<Dim>& r, const double* phi) {
+  double s = r.constant + r.w_self * phi[r.c];
+  for (int j = 0; j < 2 * Dim; ++j) s += r.w[static_cast<std::size_t>(j)] * phi[r.nb[static_cast<std::size_t>(j)]];
+  return s;
+}
+
 }  // namespace detail
 
 /// ERRATA E15 limit for Eq. B.1: min over free cells of n beta_f gamma / (2 sum_a k_a / dx_a^2),
@@ -112,6 +192,22 @@ template <class Coord>
 double explicit_stable_step(const Grid<Coord>& g, const Fields<Coord::dim>& f, const BoundaryConditions<Coord>& bc,
                             const WaterProperties& w = {}) {
   double limit = std::numeric_limits<double>::infinity();
+  if constexpr (std::is_same_v<Coord, Cartesian<Coord::dim>>) {
+    bool uniform = true;
+    for (int a = 0; a < Coord::dim; ++a) uniform = uniform && g.is_uniform(a);
+    if (uniform) {  // dx_a constant: one pass over the fields
+      std::array<double, Coord::dim> inv{};
+      for (int a = 0; a < Coord::dim; ++a) inv[a] = 1.0 / (g.width(a, 0) * g.width(a, 0));
+      const double bg = w.compressibility * w.unit_weight;
+      for (std::size_t c = 0; c < g.size(); ++c) {
+        if (bc.is_fixed(c)) continue;
+        double s = 0.0;
+        for (int a = 0; a < Coord::dim; ++a) s += f.conductivity[a][c] * inv[a];
+        if (s > 0.0) limit = std::min(limit, f.porosity[c] * bg / (2.0 * s));
+      }
+      return limit;
+    }
+  }
   for (std::size_t c = 0; c < g.size(); ++c) {
     if (bc.is_fixed(c)) continue;
     double s = 0.0;
@@ -159,8 +255,8 @@ inline void refuse_step(double dt, double limit, const char* which) {
 /// Fast interior update for uniform Cartesian grids (exactly Eq. B.1); returns false if not
 /// applicable. Boundary cells are left to the general path.
 template <class Coord>
-bool b1_interior_uniform(const Grid<Coord>& g, const Fields<Coord::dim>& f, const BoundaryConditions<Coord>& bc,
-                         const std::vector<double>& phi, std::vector<double>& out, double dt, const WaterProperties& w) {
+bool b1_interior_uniform(const Grid<Coord>& g, const Fields<Coord::dim>& f, const std::vector<double>& factor,
+                         bool has_source, const std::vector<double>& phi, std::vector<double>& out) {
   constexpr int Dim = Coord::dim;
   if constexpr (!std::is_same_v<Coord, Cartesian<Dim>>) {
     return false;
@@ -175,30 +271,41 @@ bool b1_interior_uniform(const Grid<Coord>& g, const Fields<Coord::dim>& f, cons
       inv_4dx2[a] = 0.25 / (dx * dx);
       st[a] = g.stride(a);
     }
-    const double inv_bg = 1.0 / (w.compressibility * w.unit_weight);
-    const double* p = phi.data();
-    const double* n = f.porosity.data();
-    const double* q = f.source.data();
-    const std::uint8_t* fx = bc.fixed_mask().data();
-    double* o = out.data();
+    const double* __restrict p = phi.data();
+    const double* __restrict fac = factor.data();  // dt / (n beta_f gamma); 0 in fixed cells
+    const double* __restrict q = f.source.data();
+    double* __restrict o = out.data();
     const std::size_t n0 = static_cast<std::size_t>(g.cells(0));
-    auto row = [&](std::size_t c0) {
+    const double* __restrict kx = f.conductivity[0].data();
+    const double* __restrict ky = f.conductivity[1].data();
+    const double* __restrict kz = f.conductivity[Dim - 1].data();
+    const std::size_t sy = st[1], sz = st[Dim - 1];
+    const double ax2 = inv_dx2[0], ay2 = inv_dx2[1], az2 = inv_dx2[Dim - 1];
+    const double ax4 = inv_4dx2[0], ay4 = inv_4dx2[1], az4 = inv_4dx2[Dim - 1];
+    // Eq. B.1, one row of interior cells
+    auto row = [&](std::size_t c0, auto source) {
       for (std::size_t c = c0 + 1; c < c0 + n0 - 1; ++c) {
-        double r = q[c];
-        for (int a = 0; a < Dim; ++a) {
-          const double* k = f.conductivity[a].data();
-          const double pm = p[c - st[a]], pp = p[c + st[a]];
-          r += (k[c + st[a]] - k[c - st[a]]) * (pp - pm) * inv_4dx2[a] + k[c] * (pp - 2.0 * p[c] + pm) * inv_dx2[a];
-        }
-        o[c] = fx[c] ? p[c] : p[c] + dt * inv_bg / n[c] * r;
+        const double pc = p[c];
+        double r = 0.0;
+        if constexpr (decltype(source)::value) r = q[c];
+        r += (kx[c + 1] - kx[c - 1]) * (p[c + 1] - p[c - 1]) * ax4 + kx[c] * (p[c + 1] - 2.0 * pc + p[c - 1]) * ax2;
+        r += (ky[c + sy] - ky[c - sy]) * (p[c + sy] - p[c - sy]) * ay4 + ky[c] * (p[c + sy] - 2.0 * pc + p[c - sy]) * ay2;
+        if constexpr (Dim == 3)
+          r += (kz[c + sz] - kz[c - sz]) * (p[c + sz] - p[c - sz]) * az4 + kz[c] * (p[c + sz] - 2.0 * pc + p[c - sz]) * az2;
+        o[c] = pc + fac[c] * r;
       }
     };
-    if constexpr (Dim == 2) {
-      for (int j = 1; j + 1 < g.cells(1); ++j) row(static_cast<std::size_t>(j) * st[1]);
-    } else {
-      for (int k = 1; k + 1 < g.cells(2); ++k)
-        for (int j = 1; j + 1 < g.cells(1); ++j) row(static_cast<std::size_t>(j) * st[1] + static_cast<std::size_t>(k) * st[2]);
-    }
+    auto rows = [&](auto source) {
+      if constexpr (Dim == 2) {
+        for (int j = 1; j + 1 < g.cells(1); ++j) row(static_cast<std::size_t>(j) * st[1], source);
+      } else {
+        for (int k = 1; k + 1 < g.cells(2); ++k)
+          for (int j = 1; j + 1 < g.cells(1); ++j)
+            row(static_cast<std::size_t>(j) * st[1] + static_cast<std::size_t>(k) * st[2], source);
+      }
+    };
+    if (has_source) rows(std::true_type{});
+    else rows(std::false_type{});
     return true;
   }
 }
@@ -220,35 +327,40 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
   next.resize(N);
   for (std::size_t c = 0; c < N; ++c)
     if (bc.is_fixed(c)) f.head[c] = bc.fixed_value(c);
+  next = f.head;  // fixed cells keep their value in both buffers
   if (scheme == ExplicitScheme::thesis_b1) {
     rep.stable_limit = explicit_stable_step(g, f, bc, w);
     detail::refuse_step(dt, rep.stable_limit, "Eq. B.1");
-    // boundary cells (those the fast interior loop does not cover)
-    std::vector<std::size_t> edge_cells;
-    bool fast = detail::b1_interior_uniform(g, f, bc, f.head, next, dt, w);  // probe (also first interior update)
-    if (fast) {
-      for (std::size_t c = 0; c < N; ++c) {
-        bool boundary = false;
-        for (int a = 0; a < Coord::dim; ++a) {
-          const int i = g.index_along(c, a);
-          boundary = boundary || i == 0 || i + 1 == g.cells(a);
-        }
-        if (boundary) edge_cells.push_back(c);
-      }
-    }
+    // the fast direct kernel covers the interior of uniform Cartesian grids; every other cell
+    // (all cells otherwise) uses its precomputed affine form
     const double inv_bg = 1.0 / (w.compressibility * w.unit_weight);
+    std::vector<double> factor(N);
+    bool has_source = false;
+    for (std::size_t c = 0; c < N; ++c) {
+      factor[c] = bc.is_fixed(c) ? 0.0 : dt * inv_bg / f.porosity[c];
+      has_source = has_source || f.source[c] != 0.0;
+    }
+    const bool fast = detail::b1_interior_uniform(g, f, factor, has_source, f.head, next);  // also step 0's interior
+    std::vector<std::size_t> rows_cells;
+    for (std::size_t c = 0; c < N; ++c) {
+      if (bc.is_fixed(c)) continue;
+      bool edge = !fast;
+      for (int a = 0; a < Coord::dim && !edge; ++a) {
+        const int i = g.index_along(c, a);
+        edge = i == 0 || i + 1 == g.cells(a);
+      }
+      if (edge) rows_cells.push_back(c);
+    }
+    const bool timed = std::any_of(bc.patches().begin(), bc.patches().end(),
+                                   [](const Patch& p) { return bool(p.level_of_time); });
+    std::vector<detail::B1Row<Coord::dim>> rows(rows_cells.size());
     for (long s = 0; s < steps; ++s) {
       bc.update_time(rep.time);
-      if (fast) {
-        if (s > 0) detail::b1_interior_uniform(g, f, bc, f.head, next, dt, w);
-        for (std::size_t c : edge_cells)
-          next[c] = bc.is_fixed(c) ? f.head[c]
-                                   : f.head[c] + dt * inv_bg / f.porosity[c] * detail::b1_rate(g, f, bc, f.head, c);
-      } else {
-        for (std::size_t c = 0; c < N; ++c)
-          next[c] = bc.is_fixed(c) ? f.head[c]
-                                   : f.head[c] + dt * inv_bg / f.porosity[c] * detail::b1_rate(g, f, bc, f.head, c);
-      }
+      if (s == 0 || timed)
+        for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = detail::b1_row(g, f, bc, rows_cells[r]);
+      if (fast && s > 0) detail::b1_interior_uniform(g, f, factor, has_source, f.head, next);
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        next[rows[r].c] = f.head[rows[r].c] + factor[rows[r].c] * detail::b1_row_rate(rows[r], f.head.data());
       f.head.swap(next);
       rep.time += dt;
       ++rep.steps;
