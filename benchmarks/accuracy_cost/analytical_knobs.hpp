@@ -74,18 +74,13 @@ private:
 };
 
 /// Reference fall time tau(P) by Newton on tau - 1 + exp(-tau) = P in long double,
-/// independent of the Lambert W code (series start for small P).
+/// independent of the Lambert W code (tau + expm1(-tau) keeps the small-tau digits).
 inline long double reference_fall_time(long double P) {
-  long double tau = P < 1e-3L ? std::sqrt(2.0L * P) * (1.0L + std::sqrt(2.0L * P) / 6.0L) : P + 1.0L;
   if (P == 0.0L) return 0.0L;
+  long double tau = P < 1e-3L ? std::sqrt(2.0L * P) * (1.0L + std::sqrt(2.0L * P) / 6.0L) : P + 1.0L;
   for (int i = 0; i < 200; ++i) {
-    const long double f = tau - 1.0L + std::exp(-tau) - P;
-    // For small tau, tau - 1 + e^-tau loses digits: use its series.
-    const long double fs = tau < 1e-2L ? tau * tau / 2.0L - tau * tau * tau / 6.0L + tau * tau * tau * tau / 24.0L -
-                                             std::pow(tau, 5.0L) / 120.0L + std::pow(tau, 6.0L) / 720.0L - P
-                                       : f;
-    const long double df = 1.0L - std::exp(-tau);
-    const long double step = fs / df;
+    const long double f = tau + std::expm1(-tau) - P;
+    const long double step = f / (-std::expm1(-tau));
     tau -= step;
     if (std::fabs(step) <= 1e-19L * tau) break;
   }
