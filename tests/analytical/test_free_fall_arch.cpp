@@ -116,6 +116,10 @@ TEST_CASE("no_arch_is_a_result_not_a_crash") {
   CHECK(a.q_approx.value() == 0.0);
   Row closed{2.0, 2.0, 0.4, 30.0, 0.0, 0.0};  // D0 < 0
   CHECK_FALSE(free_fall_arch(params(closed)).arch);
+  Row no_root{2.0, 7.92, 0.4, 15.6, 0.0, 0.0};  // D0 = 2.46 d_p: Eq. 6.20 has no root with M > 2
+  const auto b = free_fall_arch(params(no_root));
+  CHECK_FALSE(b.arch);
+  CHECK(b.reason.find("Eq. 6.20") != std::string::npos);
 }
 
 TEST_CASE("arch_domain_errors_name_the_condition") {
