@@ -1,2 +1,7 @@
 # accuracy_cost: the measured error-versus-time map of the solver knobs (issue 7).
 sinkhole_add_benchmark(accuracy_cost SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# Smoke test: the quick sweep runs and writes its CSVs (a few seconds).
+if(SINKHOLE_BUILD_TESTS)
+  add_test(NAME accuracy_cost_quick COMMAND accuracy_cost --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+  set_tests_properties(accuracy_cost_quick PROPERTIES LABELS unit TIMEOUT 120)
+endif()
