@@ -205,9 +205,9 @@ void BM_ExplicitVsSteady(benchmark::State& state) {
   for (auto _ : state) {
     // time per explicit step (a measured batch)
     const long batch = 200;
-    double t0 = now();
+    double t0 = cpu_now();
     ex.step_explicit(0.999 * dt, batch);
-    step_s = (now() - t0) / batch;
+    step_s = (cpu_now() - t0) / batch;
     // a measured run to steady state: until the largest change per batch < 1e-12 m
     std::vector<double> prev = ex.head();
     steps_to_steady = batch;
@@ -223,12 +223,13 @@ void BM_ExplicitVsSteady(benchmark::State& state) {
     st.set_head(0.0);
     SolverOptions o;
     o.tolerance = 1e-10;
-    t0 = now();
+    t0 = cpu_now();
     st.solve_steady(o);
-    steady_s = now() - t0;
+    steady_s = cpu_now() - t0;
     max_diff = 0;
     for (std::size_t c = 0; c < ex.size(); ++c) max_diff = std::max(max_diff, std::abs(ex.head()[c] - st.head()[c]));
   }
+  // times are CPU seconds of this thread (one core)
   state.counters["explicit_step_s"] = step_s;
   state.counters["e15_step_s"] = dt;
   state.counters["steps_per_interval"] = interval / dt;
