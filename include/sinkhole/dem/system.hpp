@@ -441,7 +441,9 @@ private:
     const std::uint32_t* __restrict nb = nl_.neighbor.data();
     History* __restrict hist = nl_.history.data();
     const VecD period = nl_.period;
-    const VecD inv_period = nl_.inv_period;
+    VecD half_period;
+    for (int a = 0; a < Dim; ++a)
+      half_period[a] = period[a] > 0.0 ? 0.5 * period[a] : std::numeric_limits<double>::infinity();
     ContactKinematics<Dim> k{};
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t kb = off[i], ke = off[i + 1];
@@ -456,8 +458,11 @@ private:
       for (std::uint32_t q = kb; q < ke; ++q) {
         const std::uint32_t j = nb[q];
         VecD d = xi - x[j];
-        if constexpr (Periodic)
-          for (int a = 0; a < Dim; ++a) d[a] -= period[a] * std::nearbyint(d[a] * inv_period[a]);
+        if constexpr (Periodic)  // minimum image (pairs are listed within half a period)
+          for (int a = 0; a < Dim; ++a) {
+            if (d[a] > half_period[a]) d[a] -= period[a];
+            else if (d[a] < -half_period[a]) d[a] += period[a];
+          }
         const double rj = r[j];
         const double rs = ri + rj;
         const double d2 = d.squaredNorm();
@@ -558,37 +563,40 @@ private:
         SpinD& t = p_.torque[i];
         VecD& v = p_.velocity[i];
         SpinD& w = p_.spin[i];
+        // Energy bookkeeping: in velocity Verlet the work of a force F_n over the steps is
+        // exactly sum F_n . v_n dt with the synchronised velocity v_n (the mean of the half-step
+        // velocities around it), so the effects' work and the local damping are booked with
+        // v after the kick.
+        VecD fe = VecD::Zero();
+        SpinD te = zero_spin<Dim>();
         if constexpr (sizeof...(Effects) > 0) {
-          VecD fe = VecD::Zero();
-          SpinD te = zero_spin<Dim>();
           (add_force_one(effects, i, fe, te), ...);
-          if (track) work += fe.dot(v) * dt + spin_dot(te, w) * dt;
           f += fe;
           t += te;
         }
+        VecD floc = VecD::Zero();
+        SpinD tloc = zero_spin<Dim>();
         if (alpha > 0.0) {
           for (int a = 0; a < Dim; ++a) {
-            const double fd = alpha * std::abs(f[a]);
             const double s = v[a] > 0.0 ? 1.0 : (v[a] < 0.0 ? -1.0 : 0.0);
-            if (track) diss += fd * std::abs(v[a]) * dt;
-            f[a] -= fd * s;
+            floc[a] = -alpha * std::abs(f[a]) * s;
           }
           if constexpr (Dim == 2) {
-            const double td = alpha * std::abs(t);
-            if (track) diss += td * std::abs(w) * dt;
-            t -= td * (w > 0.0 ? 1.0 : (w < 0.0 ? -1.0 : 0.0));
+            tloc = -alpha * std::abs(t) * (w > 0.0 ? 1.0 : (w < 0.0 ? -1.0 : 0.0));
           } else {
-            for (int a = 0; a < 3; ++a) {
-              const double td = alpha * std::abs(t[a]);
-              if (track) diss += td * std::abs(w[a]) * dt;
-              t[a] -= td * (w[a] > 0.0 ? 1.0 : (w[a] < 0.0 ? -1.0 : 0.0));
-            }
+            for (int a = 0; a < 3; ++a) tloc[a] = -alpha * std::abs(t[a]) * (w[a] > 0.0 ? 1.0 : (w[a] < 0.0 ? -1.0 : 0.0));
           }
+          f += floc;
+          t += tloc;
         }
         if (!f.allFinite() || !spin_finite(t)) bad = std::min(bad, i);
         if constexpr (Kick) {
           v += (kick * p_.inv_mass[i]) * f;
           w += (kick * p_.inv_inertia[i]) * t;
+        }
+        if (track) {
+          work += (fe.dot(v) + spin_dot(te, w)) * dt;
+          diss -= (floc.dot(v) + spin_dot(tloc, w)) * dt;
         }
         if constexpr (Drift) {
           const VecD dx = dt * v;

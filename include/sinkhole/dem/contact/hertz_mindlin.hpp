@@ -29,7 +29,7 @@ struct HertzNormal {
   double stiffness(const ContactKinematics<Dim>& k) const { return stiffness_at(k.r_eff, k.overlap); }
 
   template <bool Track, int Dim>
-  double force(const ContactKinematics<Dim>& k, double dt, EnergyTally& e) const {
+  SINKHOLE_DEM_INLINE double force(const ContactKinematics<Dim>& k, double dt, EnergyTally& e) const {
     const double a = std::sqrt(k.r_eff * k.overlap);
     double fn = 4.0 / 3.0 * effective_modulus * a * k.overlap;
     if constexpr (Track) e.elastic_normal += 8.0 / 15.0 * effective_modulus * a * k.overlap * k.overlap;
@@ -56,7 +56,7 @@ struct MindlinTangential {
   double stiffness_estimate() const { return 0.0; }  // the normal part sets the time step
 
   template <bool Track>
-  Vec<Dim> force(const ContactKinematics<Dim>& k, double fn, History& xi, double dt,
+  SINKHOLE_DEM_INLINE Vec<Dim> force(const ContactKinematics<Dim>& k, double fn, History& xi, double dt,
                  EnergyTally& e) const {
     const double st = 8.0 * effective_shear_modulus * std::sqrt(k.r_eff * k.overlap);
     double c = 0.0;

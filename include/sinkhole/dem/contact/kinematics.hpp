@@ -3,6 +3,13 @@
 // energy tally the laws fill when energy bookkeeping is on.
 #include "../spin.hpp"
 
+// Hot contact-law functions are forced inline into the contact loop.
+#if defined(__GNUC__)
+#define SINKHOLE_DEM_INLINE inline __attribute__((always_inline))
+#else
+#define SINKHOLE_DEM_INLINE inline
+#endif
+
 namespace sinkhole::dem {
 
 /// Geometry and relative motion at a contact between grain i and partner j (a grain or a

@@ -53,7 +53,7 @@ struct ContactLaw {
 
   /// Force on i (force_i; j gets -force_i) and the torques on i and j.
   template <bool Track>
-  void evaluate(const ContactKinematics<Dim>& k, History& h, double dt, EnergyTally& e,
+  SINKHOLE_DEM_INLINE void evaluate(const ContactKinematics<Dim>& k, History& h, double dt, EnergyTally& e,
                 Vec<Dim>& force_i, Spin<Dim>& torque_i, Spin<Dim>& torque_j) const {
     const double fn = normal.template force<Track>(k, dt, e);
     const Vec<Dim> ft = tangential.template force<Track>(k, fn, h.t, dt, e);

@@ -22,7 +22,7 @@ struct LinearNormal {
 
   /// Normal force magnitude on i (positive = repulsive).
   template <bool Track, int Dim>
-  double force(const ContactKinematics<Dim>& k, double dt, EnergyTally& e) const {
+  SINKHOLE_DEM_INLINE double force(const ContactKinematics<Dim>& k, double dt, EnergyTally& e) const {
     double fn = kn * k.overlap;
     if constexpr (Track) e.elastic_normal += 0.5 * kn * k.overlap * k.overlap;
     if (damping.active()) {

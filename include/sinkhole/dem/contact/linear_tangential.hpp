@@ -22,7 +22,7 @@ struct LinearTangential {
   double stiffness_estimate() const { return ks; }
 
   template <bool Track>
-  Vec<Dim> force(const ContactKinematics<Dim>& k, double fn, History& xi, double dt,
+  SINKHOLE_DEM_INLINE Vec<Dim> force(const ContactKinematics<Dim>& k, double fn, History& xi, double dt,
                  EnergyTally& e) const {
     const double c = damping.active() ? damping.coefficient(ks, k.m_eff) : 0.0;
     return detail::spring_slider<Track>(k, fn, xi, dt, ks, c, mu, e);
@@ -36,7 +36,7 @@ struct Frictionless {
   static History zero_history() { return {}; }
   double stiffness_estimate() const { return 0.0; }
   template <bool Track>
-  Vec<Dim> force(const ContactKinematics<Dim>&, double, History&, double, EnergyTally&) const {
+  SINKHOLE_DEM_INLINE Vec<Dim> force(const ContactKinematics<Dim>&, double, History&, double, EnergyTally&) const {
     return Vec<Dim>::Zero();
   }
 };

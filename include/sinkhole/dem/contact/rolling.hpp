@@ -33,7 +33,7 @@ struct EpsdRolling {
   static History zero_history() { return zero_spin<Dim>(); }
 
   template <bool Track>
-  Spin<Dim> torque(const ContactKinematics<Dim>& k, double fn, double kn, History& m, double dt,
+  SINKHOLE_DEM_INLINE Spin<Dim> torque(const ContactKinematics<Dim>& k, double fn, double kn, History& m, double dt,
                    EnergyTally& e) const {
     const Spin<Dim> wr = rolling_part(k.w_rel, k.n);
     const double kr = stiffness_factor * kn * mu_r * mu_r * k.r_eff * k.r_eff;
@@ -45,7 +45,14 @@ struct EpsdRolling {
     Spin<Dim> md = zero_spin<Dim>();
     if (m2 > mmax * mmax) {
       const double scale = m2 > 0.0 ? mmax / std::sqrt(m2) : 0.0;
-      if constexpr (Track) e.dissipated_friction += 0.5 * m2 * (1.0 - scale * scale) / kr;
+      if constexpr (Track) {
+        // as the tangential slider: trapezoidal spring work minus the stored-energy change,
+        // in terms of the spring rotation theta = -M / k_r
+        const Spin<Dim> dth = dt * wr;
+        const Spin<Dim> th_old = (-1.0 / kr) * m - dth;
+        const Spin<Dim> th_new = (-scale / kr) * m;
+        e.dissipated_friction += 0.5 * kr * (spin_dot(th_old + th_new, dth) - spin_norm2(th_new) + spin_norm2(th_old));
+      }
       m *= scale;
     } else if (eta_r > 0.0) {
       const double ti = k.inv_mass_i > 0.0 ? k.inv_mass_i / (1.4 * k.lever_i * k.lever_i) : 0.0;
@@ -68,7 +75,7 @@ struct ConstantTorqueRolling {
   static History zero_history() { return {}; }
 
   template <bool Track>
-  Spin<Dim> torque(const ContactKinematics<Dim>& k, double fn, double, History&, double dt,
+  SINKHOLE_DEM_INLINE Spin<Dim> torque(const ContactKinematics<Dim>& k, double fn, double, History&, double dt,
                    EnergyTally& e) const {
     const Spin<Dim> wr = rolling_part(k.w_rel, k.n);
     const double w2 = spin_norm2(wr);

@@ -8,7 +8,7 @@
 namespace sinkhole::dem::detail {
 
 template <bool Track, int Dim>
-inline Vec<Dim> spring_slider(const ContactKinematics<Dim>& k, double fn, Vec<Dim>& xi,
+SINKHOLE_DEM_INLINE Vec<Dim> spring_slider(const ContactKinematics<Dim>& k, double fn, Vec<Dim>& xi,
                               double dt, double ks, double c, double mu, EnergyTally& e) {
   // Rotate the stored displacement into the current tangent plane, keeping its length.
   const double old2 = xi.squaredNorm();
@@ -19,12 +19,23 @@ inline Vec<Dim> spring_slider(const ContactKinematics<Dim>& k, double fn, Vec<Di
   Vec<Dim> ft = -ks * xi - c * k.vt;
   const double fmax = mu * (fn > 0.0 ? fn : 0.0);
   const double ft2 = ft.squaredNorm();
-  if constexpr (Track) e.dissipated_viscous += c * k.vt.squaredNorm() * dt;
   if (ft2 > fmax * fmax) {
-    [[maybe_unused]] const double trial2 = xi.squaredNorm();
     ft *= (ft2 > 0.0 ? fmax / std::sqrt(ft2) : 0.0);
-    xi = -(ft + c * k.vt) / ks;
-    if constexpr (Track) e.dissipated_friction += 0.5 * ks * (trial2 - xi.squaredNorm());
+    if constexpr (Track) {
+      // Sliding: the work of the contact over the slip (dashpot, plus the spring force
+      // trapezoidal in time) minus the change of the spring's stored energy is the Coulomb loss.
+      const Vec<Dim> ds = k.vt * dt;
+      const Vec<Dim> xi_old = xi - ds;
+      const Vec<Dim> xi_new = -(ft + c * k.vt) / ks;
+      e.dissipated_friction += c * k.vt.dot(ds) +
+          0.5 * ks * ((xi_old + xi_new).dot(ds) - xi_new.squaredNorm() + xi_old.squaredNorm());
+      xi = xi_new;
+    } else {
+      xi = -(ft + c * k.vt) / ks;
+    }
+  } else {
+    // Sticking: the spring stores exactly its work; the dashpot dissipates c vt^2 dt.
+    if constexpr (Track) e.dissipated_viscous += c * k.vt.squaredNorm() * dt;
   }
   if constexpr (Track) e.elastic_tangential += 0.5 * ks * xi.squaredNorm();
   return ft;
