@@ -1,0 +1,8 @@
+# Coupling tests: every test_*.cpp joins test_coupling (label unit, a few seconds each); every
+# validation_*.cpp joins test_coupling_validation (label validation, long runs).
+file(GLOB coupling_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+sinkhole_add_test(coupling SOURCES ${coupling_unit_sources} LABELS unit TIMEOUT 300)
+file(GLOB coupling_validation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation_*.cpp)
+if(coupling_validation_sources)
+  sinkhole_add_test(coupling_validation SOURCES ${coupling_validation_sources} LABELS validation TIMEOUT 3600)
+endif()

@@ -1,0 +1,84 @@
+// Static bed under steady upward seepage: the Darcy-consistent closure's total drag equals the
+// seepage force gamma_w i V; what the velocity closures give (with Kozeny–Carman k).
+#include <doctest/doctest.h>
+
+#include "bed.hpp"
+
+using namespace sinkhole;
+using namespace sinkhole::coupling;
+
+namespace {
+struct Setup {
+  int m = 6, layers = 8;
+  double L = m * bed::a, H = layers * bed::a;
+  dem::Particles<3> p;
+  Setup() {
+    bed::bcc(m, layers, [&](const Vec<3>& x) { p.add(x, bed::r, bed::rho_s); });
+  }
+};
+
+template <class Closure>
+Vec<3> total_drag(const Setup& s, double dh, double k0, double n0, bool pgf = false, double* n_mean = nullptr) {
+  auto flow = bed::column(s.L, s.H, 4, 5, dh);
+  typename DarcyCoupling<Cartesian<3>, Closure>::Settings cs;
+  cs.law = {k0, n0};
+  cs.porosity.periodic = {true, true, false};
+  cs.pressure_gradient_force = pgf;
+  cs.warn = [](const std::string&) {};
+  DarcyCoupling<Cartesian<3>, Closure> fluid(flow, cs);
+  const auto& rep = fluid.exchange(s.p, 0.0);
+  if (n_mean) {
+    double sum = 0, vol = 0;
+    for (std::size_t c = 0; c < flow.size(); ++c) {
+      sum += fluid.porosity_field().solid[c];
+      vol += flow.grid().cell_volume(c);
+    }
+    *n_mean = 1 - sum / vol;
+  }
+  const Vec<3> t = fluid.total_drag(s.p);
+  CHECK(t.z() == doctest::Approx(rep.total_drag.z()).epsilon(1e-12));  // the exchange's own sum
+  return t;
+}
+}  // namespace
+
+TEST_CASE("darcy_consistent_drag_on_a_static_bed_equals_the_seepage_force_gamma_w_i_V") {
+  const Setup s;
+  const double dh = 0.3 * s.H;  // i = 0.3
+  double n = 0;
+  const Vec<3> f = total_drag<DarcyConsistent>(s, dh, 0.025, 0.4, false, &n);
+  const double seepage = 9810.0 * (dh / s.H) * s.L * s.L * s.H;  // gamma_w i V
+  MESSAGE("bed: " << s.p.size() << " grains, porosity " << n << "; drag " << f.z() << " N vs gamma_w i V " << seepage << " N");
+  CHECK(f.z() == doctest::Approx(seepage).epsilon(0.005));
+  // the lattice's porosity varies from cell to cell, so the flow has small lateral components
+  CHECK(std::abs(f.x()) < 0.02 * seepage);
+  CHECK(std::abs(f.y()) < 0.02 * seepage);
+}
+
+TEST_CASE("ergun_drag_with_kozeny_carman_k_is_150_n_over_180_of_the_seepage_force") {
+  // Eq. 5.3 with E11: per bulk volume, the drag is beta q = 150 mu (1-n)^2 q / (n^2 d^2), while the
+  // Kozeny–Carman seepage force is gamma_w q / k = 180 mu (1-n)^2 q / (n^3 d^2): ratio 150 n / 180.
+  // The drag balances the fluid's share n of the pressure gradient (Tsuji's form), so Ergun gives
+  // 150/180 of n gamma_w i V; the remaining (1 - n) gamma_w i V is the pressure-gradient force on
+  // the grains (option pressure_gradient_force), which the thesis omits.
+  const Setup s;
+  const double d = 2 * bed::r, dh = 0.02 * s.H;  // i = 0.02: inertial term ~1%
+  double n = 0;
+  total_drag<DarcyConsistent>(s, dh, 0.025, 0.4, false, &n);
+  const double k0 = bed::kozeny_carman(d, n);
+  const double seepage = 9810.0 * (dh / s.H) * s.L * s.L * s.H;
+  const double ergun = total_drag<ErgunWenYu>(s, dh, k0, n, false).z() / seepage;
+  const double gidaspow = total_drag<Gidaspow>(s, dh, k0, n, false).z() / seepage;
+  const double ergun_pgf = total_drag<ErgunWenYu>(s, dh, k0, n, true).z() / seepage;
+  const double stokes = total_drag<Stokes>(s, dh, k0, n, false).z() / seepage;
+  const double white = total_drag<White>(s, dh, k0, n, false).z() / seepage;
+  const double difelice = total_drag<DiFelice>(s, dh, k0, n, false).z() / seepage;
+  MESSAGE("drag / seepage force at n = " << n << ", i = 0.02, KC k = " << k0 << " m/s: Ergun " << ergun
+                                         << " (150 n/180 = " << 150 * n / 180 << "), Gidaspow " << gidaspow
+                                         << ", Ergun + pressure-gradient force " << ergun_pgf << " (1 - n/6 = "
+                                         << 1 - n / 6 << "), Stokes " << stokes << ", White " << white
+                                         << ", Di Felice " << difelice);
+  CHECK(ergun == doctest::Approx(150 * n / 180).epsilon(0.05));
+  CHECK(gidaspow == doctest::Approx(ergun).epsilon(1e-9));  // E11: same dense branch
+  CHECK(ergun_pgf == doctest::Approx(1 - n / 6).epsilon(0.05));
+  CHECK(stokes < 0.1);  // an isolated sphere's drag ignores the hindrance of its neighbours
+}
