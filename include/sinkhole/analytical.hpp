@@ -1,0 +1,15 @@
+#pragma once
+// Umbrella for analytical/: the thesis's closed-form models with Boost.Units quantities.
+#include "analytical/beverloo.hpp"
+#include "analytical/dimensionless.hpp"
+#include "analytical/drag.hpp"
+#include "analytical/erosion_ratio.hpp"
+#include "analytical/erosion_void.hpp"
+#include "analytical/free_fall_arch.hpp"
+#include "analytical/inflow.hpp"
+#include "analytical/jet_onset.hpp"
+#include "analytical/kinematic_velocity.hpp"
+#include "analytical/lambert_w.hpp"
+#include "analytical/permeability.hpp"
+#include "analytical/quadrature.hpp"
+#include "analytical/stokes_discharge.hpp"
