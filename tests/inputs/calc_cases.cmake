@@ -62,6 +62,5 @@ calc_bad(beverloo_negative_density MESSAGE "--density" ARGS beverloo --dim 3 --o
 calc_bad(beverloo_negative_constant MESSAGE "--C must be > 0" ARGS beverloo --dim 3 --opening "20 mm" --dp "1 mm" --density "2650 kg/m^3" --porosity 0.4 --C -1)
 calc_bad(ratio_outside_fit_range MESSAGE "D/d_p = 1000 must be <= 53.6.*--defect" ARGS ratio --defect "1000 mm" --dp "1 mm")
 calc_bad(reynolds_velocity_not_a_number MESSAGE "--velocity: .*number is missing" ARGS reynolds --velocity abc --dp "1 mm" --porosity 0.4)
-calc_bad(reynolds_overflow_names_the_flags MESSAGE "--velocity|--dp"
-         KNOWN_BUG "examples/sinkhole-calc/cmd_reynolds.cpp: Re overflows to inf and Output::add reports 'internal error: result re is not finite' without naming a flag"
+calc_bad(reynolds_overflow_names_the_flags MESSAGE "--velocity and --dp give a non-finite"
          ARGS reynolds --velocity "1e300 m/s" --dp "1e300 m" --porosity 0.4)
