@@ -15,7 +15,7 @@ struct Row {
 };
 // Table 6.1 (inputs and measured flows, m^3/s/m) and the corrected model's own Eq. 6.25 values
 // (ERRATA E16: it under-predicts the measurements; pinned so a change is noticed, compared in
-// docs/analytical-part-b.md).
+// docs/analytical.md).
 constexpr Row table_6_1[] = {{2.27, 25, 0.35, 25.3, 6.22e-3, 4.0211e-3}, {1.53, 25, 0.35, 25.6, 7.28e-3, 5.1829e-3},
                              {0.99, 25, 0.36, 21.4, 8.22e-3, 5.4442e-3}, {0.55, 25, 0.36, 22.9, 8.57e-3, 5.8558e-3},
                              {1.50, 9, 0.40, 36.0, 7.51e-4, 5.3657e-4},  {0.97, 9, 0.40, 36.0, 9.98e-4, 6.5534e-4}};

@@ -19,7 +19,7 @@
 // s0 = R - D0 / (2 tan theta) (Eq. 6.21) = R (1 - cos theta) under the chord condition.
 // Q (per unit width) by Eq. 6.24 (adaptive Gauss–Kronrod; h clipped at 0, E19) and by 6.25,
 // Q = (1 - n) D0 sqrt(2 g s0). The corrected model under-predicts Table 6.1 (E16): see
-// docs/analytical-part-b.md; the "s0 ~ 0.06 m" of Sec. 6.3 is not reproduced (E18).
+// docs/analytical.md; the "s0 ~ 0.06 m" of Sec. 6.3 is not reproduced (E18).
 #include <cmath>
 #include <string>
 
