@@ -231,6 +231,9 @@ public:
 
   // ---- neighbour list ----
   const NeighborList<Dim, History>& neighbor_list() const { return nl_; }
+  /// Mutable neighbour list, for restoring contact histories from a checkpoint after rebuild()
+  /// (scene/state.hpp); the next build carries them over by grain id.
+  NeighborList<Dim, History>& neighbor_list_for_restore() { return nl_; }
   /// Forces a neighbour rebuild at the next step.
   void request_rebuild() { dirty_ = true; }
   /// Rebuilds now (re-sorts the grains).
