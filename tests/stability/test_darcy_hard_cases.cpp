@@ -262,10 +262,10 @@ TEST_CASE("explicit_b1_is_not_monotone_at_a_conductivity_jump_but_the_conservati
   }
 }
 
-TEST_CASE("explicit_divergence_is_reported_with_the_step_and_the_cell" * doctest::may_fail()) {
+TEST_CASE("explicit_divergence_is_reported_with_the_step_and_the_cell") {
   // Issue 8: "a NaN or inf anywhere in a run is caught at the next step with the step, the cell
-  // and the quantity named". KNOWN BUG (darcy/explicit.hpp, advance_explicit): the check runs once
-  // after all steps and says only "the head became non-finite (unstable step?)".
+  // and the quantity named": advance_explicit names the first step whose head is non-finite and
+  // the first such cell (its indices); the run stops there.
   std::vector<double> k_row(24, 1e-3);
   for (int j = 8; j < 16; ++j) k_row[static_cast<std::size_t>(j)] = 1e-5;
   auto b1 = column(8, 24, 0.24, k_row, 1.0, 0.0);
@@ -273,7 +273,17 @@ TEST_CASE("explicit_divergence_is_reported_with_the_step_and_the_cell" * doctest
   const std::string msg = error_of([&] { b1.step_explicit(0.99 * b1.explicit_step_limit(), 100000); });
   CHECK(msg.find("head") != std::string::npos);
   CHECK(msg.find("cell") != std::string::npos);
-  CHECK(msg.find("step") != std::string::npos);
+  const auto at = msg.find("at step ");
+  REQUIRE(at != std::string::npos);
+  const long step = std::stol(msg.substr(at + 8));
+  INFO(msg);
+  CHECK(step > 1);
+  CHECK(step <= 100000);
+  // caught at that step: one step fewer from the same start leaves every head finite
+  auto again = column(8, 24, 0.24, k_row, 1.0, 0.0);
+  again.set_head(0.5);
+  CHECK(error_of([&] { again.step_explicit(0.99 * again.explicit_step_limit(), step - 1); }).empty());
+  CHECK(std::all_of(again.head().begin(), again.head().end(), [](double v) { return std::isfinite(v); }));
 }
 
 TEST_CASE("explicit_conservative_scheme_at_0_99_stable_and_1_01_refused") {

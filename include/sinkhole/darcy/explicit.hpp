@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -311,13 +312,41 @@ bool b1_interior_uniform(const Grid<Coord>& g, const Fields<Coord::dim>& f, cons
 }
 }  // namespace detail
 
+namespace detail {
+/// First non-finite head, or npos.
+inline std::size_t first_non_finite(const std::vector<double>& phi) {
+  for (std::size_t c = 0; c < phi.size(); ++c)
+    if (!std::isfinite(phi[c])) return c;
+  return static_cast<std::size_t>(-1);
+}
+
+template <class Coord>
+[[noreturn]] void throw_diverged(const Grid<Coord>& g, const char* which, long step, double t, std::size_t c, double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "darcy explicit (" << which << "): the head became non-finite (" << v << ") at step " << step
+     << " (t = " << t << " s) in cell " << c << " (";
+  for (int a = 0; a < Coord::dim; ++a) os << (a ? ", " : "") << "i" << a << " = " << g.index_along(c, a);
+  os << "): the scheme diverged";
+  if (std::string(which) == "Eq. B.1")
+    os << " (Eq. B.1's central difference of k is not monotone where k jumps by more than about 4x between "
+          "neighbours; use ExplicitScheme::conservative or the implicit solver)";
+  throw Error(os.str());
+}
+}  // namespace detail
+
 /// Advances phi (f.head) by `steps` explicit steps of size dt from time t0 with the scheme of
 /// Eq. B.1 (or the conservative variant). Time-dependent head levels follow bc.update_time(t).
-/// `scratch` avoids reallocation across calls.
+/// `scratch` avoids reallocation across calls. A non-finite head is an Error naming the step,
+/// the time and the first non-finite cell: the head is scanned every `check_interval` steps
+/// (a copy of the last clean state is kept) and on a failure the steps since that copy are
+/// replayed one by one, so the step reported is the first one whose head is non-finite.
 template <class Coord>
 ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, BoundaryConditions<Coord>& bc, double t0,
                                 double dt, long steps, ExplicitScheme scheme = ExplicitScheme::thesis_b1,
                                 const WaterProperties& w = {}, std::vector<double>* scratch = nullptr) {
+  constexpr long check_interval = 32;
+  constexpr std::size_t npos = static_cast<std::size_t>(-1);
   ExplicitReport rep;
   rep.dt = dt;
   rep.time = t0;
@@ -328,6 +357,36 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
   for (std::size_t c = 0; c < N; ++c)
     if (bc.is_fixed(c)) f.head[c] = bc.fixed_value(c);
   next = f.head;  // fixed cells keep their value in both buffers
+  const bool timed = std::any_of(bc.patches().begin(), bc.patches().end(),
+                                 [](const Patch& p) { return bool(p.level_of_time); });
+  const char* which = scheme == ExplicitScheme::thesis_b1 ? "Eq. B.1" : "conservative";
+  // The state after the last clean scan and the replay on a failure (see above).
+  std::vector<double> clean = f.head;
+  long clean_steps = 0;
+  double clean_time = rep.time;
+  auto run = [&](auto&& one_step) {
+    for (long s = 0; s < steps; ++s) {
+      one_step(s);
+      rep.time += dt;
+      ++rep.steps;
+      if (rep.steps % check_interval != 0 && rep.steps != steps) continue;
+      if (detail::first_non_finite(f.head) == npos) {
+        clean = f.head;
+        clean_steps = rep.steps;
+        clean_time = rep.time;
+        continue;
+      }
+      f.head = clean;
+      rep.time = clean_time;
+      for (long r = clean_steps; r < steps; ++r) {
+        one_step(r);
+        rep.time += dt;
+        if (const std::size_t c = detail::first_non_finite(f.head); c != npos)
+          detail::throw_diverged(g, which, r + 1, rep.time, c, f.head[c]);
+      }
+      throw Error(std::string("darcy explicit (") + which + "): the head became non-finite (unstable step?)");
+    }
+  };
   if (scheme == ExplicitScheme::thesis_b1) {
     rep.stable_limit = explicit_stable_step(g, f, bc, w);
     detail::refuse_step(dt, rep.stable_limit, "Eq. B.1");
@@ -341,6 +400,7 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
       has_source = has_source || f.source[c] != 0.0;
     }
     const bool fast = detail::b1_interior_uniform(g, f, factor, has_source, f.head, next);  // also step 0's interior
+    bool interior_ready = fast;
     std::vector<std::size_t> rows_cells;
     for (std::size_t c = 0; c < N; ++c) {
       if (bc.is_fixed(c)) continue;
@@ -351,42 +411,37 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
       }
       if (edge) rows_cells.push_back(c);
     }
-    const bool timed = std::any_of(bc.patches().begin(), bc.patches().end(),
-                                   [](const Patch& p) { return bool(p.level_of_time); });
     std::vector<detail::B1Row<Coord::dim>> rows(rows_cells.size());
-    for (long s = 0; s < steps; ++s) {
+    bool rows_ready = false;
+    run([&](long) {
       bc.update_time(rep.time);
-      if (s == 0 || timed)
+      if (!rows_ready || timed)
         for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = detail::b1_row(g, f, bc, rows_cells[r]);
-      if (fast && s > 0) detail::b1_interior_uniform(g, f, factor, has_source, f.head, next);
+      rows_ready = true;
+      if (fast && !interior_ready) detail::b1_interior_uniform(g, f, factor, has_source, f.head, next);
+      interior_ready = false;
       for (std::size_t r = 0; r < rows.size(); ++r)
         next[rows[r].c] = f.head[rows[r].c] + factor[rows[r].c] * detail::b1_row_rate(rows[r], f.head.data());
       f.head.swap(next);
-      rep.time += dt;
-      ++rep.steps;
-    }
+    });
   } else {
     StencilSystem<Coord::dim> sys;
     std::vector<double> r(N);
-    for (long s = 0; s < steps; ++s) {
+    bool assembled = false;
+    run([&](long) {
       bc.update_time(rep.time);
-      if (s == 0 || bc.patches().end() != std::find_if(bc.patches().begin(), bc.patches().end(),
-                                                       [](const Patch& p) { return bool(p.level_of_time); }))
-        assemble(g, f, bc, sys);
-      if (s == 0) {
+      if (!assembled || timed) assemble(g, f, bc, sys);
+      if (!assembled) {
         rep.stable_limit = conservative_stable_step(g, f, sys, w);
         detail::refuse_step(dt, rep.stable_limit, "conservative");
       }
+      assembled = true;
       sys.residual(f.head.data(), sys.rhs.data(), r.data());
       for (std::size_t c = 0; c < N; ++c)
         if (sys.active[c])
           f.head[c] += dt * r[c] / (g.cell_volume(c) * f.porosity[c] * w.compressibility * w.unit_weight);
-      rep.time += dt;
-      ++rep.steps;
-    }
+    });
   }
-  for (double v : f.head)
-    if (!std::isfinite(v)) throw Error("darcy explicit: the head became non-finite (unstable step?)");
   return rep;
 }
 
