@@ -34,11 +34,12 @@ inline double kozeny_carman(double d, double n, double gamma = 9810.0, double mu
   return gamma * d * d * e * e * e / (180.0 * mu * (1 + e));
 }
 
-/// A Cartesian<3> column [0, L] x [0, L] x [0, H] with `cx` cells across and `cz` up, a head
+/// A Cartesian<3> column [0, L] x [0, L] x [z0, z0 + H] with `cx` cells across and `cz` up, a head
 /// h_bottom at the bottom and 0 at the top (upward seepage for h_bottom > 0).
 inline darcy::Flow<Cartesian<3>> column(double L, double H, int cx, int cz, double h_bottom, darcy::PatchId* top = nullptr,
-                                        darcy::PatchId* bottom = nullptr) {
-  darcy::Flow<Cartesian<3>> flow(darcy::Grid<Cartesian<3>>::uniform(Cartesian<3>{}, {0, 0, 0}, {L, L, H}, {cx, cx, cz}));
+                                        darcy::PatchId* bottom = nullptr, double z0 = 0.0) {
+  darcy::Flow<Cartesian<3>> flow(
+      darcy::Grid<Cartesian<3>>::uniform(Cartesian<3>{}, {0, 0, z0}, {L, L, z0 + H}, {cx, cx, cz}));
   const auto b = flow.boundary().add_head("inlet", darcy::Side{2, false}, h_bottom);
   const auto t = flow.boundary().add_head("water", darcy::Side{2, true}, 0.0);
   if (top) *top = t;

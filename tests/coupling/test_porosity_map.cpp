@@ -34,9 +34,9 @@ TEST_CASE("exact_overlap_of_a_periodic_cubic_lattice_recovers_one_minus_pi_over_
   PorosityMap<Cartesian<3>> map(grid, s);
   const auto f = map.map(p);
   const double expected = 1.0 - constants::pi / 6.0;
-  for (double n : f.porosity) CHECK(n == doctest::Approx(expected).epsilon(1e-11));
+  for (double n : f.porosity) CHECK(n == doctest::Approx(expected).epsilon(1e-11).scale(0));
   // every cell holds 8 centres (by-centre volumes)
-  for (double v : f.solid_by_centre) CHECK(v == doctest::Approx(8 * dem::sphere_volume(r)).epsilon(1e-12));
+  for (double v : f.solid_by_centre) CHECK(v == doctest::Approx(8 * dem::sphere_volume(r)).epsilon(1e-12).scale(0));
   CHECK(f.grains_outside == 0);
 }
 
@@ -86,7 +86,7 @@ TEST_CASE("measurement_sphere_recovers_the_cubic_lattice_porosity") {
   s.periodic = {true, true, true};
   s.method = PorosityMethod::measurement_sphere;
   const double expected = 1.0 - constants::pi / 6.0;
-  for (double n : PorosityMap<Cartesian<3>>(grid, s).map(p).porosity) CHECK(n == doctest::Approx(expected).epsilon(0.01));
+  for (double n : PorosityMap<Cartesian<3>>(grid, s).map(p).porosity) CHECK(n == doctest::Approx(expected).epsilon(0.01).scale(0));
 }
 
 TEST_CASE("a_sphere_inside_a_cell_gives_its_volume_and_a_grid_conserves_the_solid_volume") {
@@ -100,7 +100,7 @@ TEST_CASE("a_sphere_inside_a_cell_gives_its_volume_and_a_grid_conserves_the_soli
     const auto f = PorosityMap<Cartesian<3>>(grid, s).map(p);
     double total = 0.0;
     for (double v : f.solid) total += v;
-    CHECK(total == doctest::Approx(2 * dem::sphere_volume(r)).epsilon(method == PorosityMethod::exact ? 1e-12 : 1e-12));
+    CHECK(total == doctest::Approx(2 * dem::sphere_volume(r)).epsilon(method == PorosityMethod::exact ? 1e-12 : 1e-12).scale(0));
     if (method == PorosityMethod::exact) {
       // cell 0 holds the first sphere plus one eighth-ish of the second
       CHECK(f.solid[0] > dem::sphere_volume(r));
@@ -122,8 +122,8 @@ TEST_CASE("hexagonal_disks_map_to_areal_voidage_0_0931_and_to_the_fcc_porosity_i
   const double hex = 1.0 - constants::pi / (2.0 * std::sqrt(3.0));
   const double fcc = 1.0 - constants::pi / (3.0 * std::sqrt(2.0));
   for (std::size_t c = 0; c < grid.size(); ++c) {
-    CHECK(f.areal_voidage[c] == doctest::Approx(hex).epsilon(1e-11));
-    CHECK(f.porosity[c] == doctest::Approx(fcc).epsilon(1e-11));
+    CHECK(f.areal_voidage[c] == doctest::Approx(hex).epsilon(1e-11).scale(0));
+    CHECK(f.porosity[c] == doctest::Approx(fcc).epsilon(1e-11).scale(0));
   }
 }
 
@@ -141,7 +141,7 @@ TEST_CASE("polar_cells_get_the_solid_of_grains_via_the_cartesian_mapping") {
   const auto f = PorosityMap<Polar>(grid, s).map(p);
   double total = 0.0;
   for (double v : f.solid) total += v;
-  CHECK(total == doctest::Approx(20 * constants::pi * r * r).epsilon(1e-12));
+  CHECK(total == doctest::Approx(20 * constants::pi * r * r).epsilon(1e-12).scale(0));
   CHECK(f.grains_outside == 0);
 }
 
@@ -157,5 +157,5 @@ TEST_CASE("axisymmetric_ring_cells_compare_the_solid_with_the_wedge_share_of_the
   const auto f = PorosityMap<Axisymmetric>(grid, s).map(p);
   const std::size_t c = grid.locate(Vec<3>(0.0125, 0, 0.0025));
   const double share = grid.cell_volume(c) * s.wedge_angle / (2 * constants::pi);
-  CHECK(f.porosity[c] == doctest::Approx(1.0 - dem::sphere_volume(r) / share).epsilon(1e-12));
+  CHECK(f.porosity[c] == doctest::Approx(1.0 - dem::sphere_volume(r) / share).epsilon(1e-12).scale(0));
 }

@@ -36,7 +36,7 @@ Vec<3> total_drag(const Setup& s, double dh, double k0, double n0, bool pgf = fa
     *n_mean = 1 - sum / vol;
   }
   const Vec<3> t = fluid.total_drag(s.p);
-  CHECK(t.z() == doctest::Approx(rep.total_drag.z()).epsilon(1e-12));  // the exchange's own sum
+  CHECK(t.z() == doctest::Approx(rep.total_drag.z()).epsilon(1e-12).scale(0));  // the exchange's own sum
   return t;
 }
 }  // namespace
@@ -48,7 +48,7 @@ TEST_CASE("darcy_consistent_drag_on_a_static_bed_equals_the_seepage_force_gamma_
   const Vec<3> f = total_drag<DarcyConsistent>(s, dh, 0.025, 0.4, false, &n);
   const double seepage = 9810.0 * (dh / s.H) * s.L * s.L * s.H;  // gamma_w i V
   MESSAGE("bed: " << s.p.size() << " grains, porosity " << n << "; drag " << f.z() << " N vs gamma_w i V " << seepage << " N");
-  CHECK(f.z() == doctest::Approx(seepage).epsilon(0.005));
+  CHECK(f.z() == doctest::Approx(seepage).epsilon(0.005).scale(0));
   // the lattice's porosity varies from cell to cell, so the flow has small lateral components
   CHECK(std::abs(f.x()) < 0.02 * seepage);
   CHECK(std::abs(f.y()) < 0.02 * seepage);
@@ -77,8 +77,8 @@ TEST_CASE("ergun_drag_with_kozeny_carman_k_is_150_n_over_180_of_the_seepage_forc
                                          << ", Ergun + pressure-gradient force " << ergun_pgf << " (1 - n/6 = "
                                          << 1 - n / 6 << "), Stokes " << stokes << ", White " << white
                                          << ", Di Felice " << difelice);
-  CHECK(ergun == doctest::Approx(150 * n / 180).epsilon(0.05));
-  CHECK(gidaspow == doctest::Approx(ergun).epsilon(1e-9));  // E11: same dense branch
-  CHECK(ergun_pgf == doctest::Approx(1 - n / 6).epsilon(0.05));
+  CHECK(ergun == doctest::Approx(150 * n / 180).epsilon(0.05).scale(0));
+  CHECK(gidaspow == doctest::Approx(ergun).epsilon(1e-9).scale(0));  // E11: same dense branch
+  CHECK(ergun_pgf == doctest::Approx(1 - n / 6).epsilon(0.05).scale(0));
   CHECK(stokes < 0.1);  // an isolated sphere's drag ignores the hindrance of its neighbours
 }
