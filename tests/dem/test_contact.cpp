@@ -65,10 +65,11 @@ TEST_CASE("hertz_force_scales_with_overlap_to_the_three_halves") {
   k.m_eff = 1e-6;
   k.vn = 0.0;
   EnergyTally e;
+  double dashpot = 0.0;
   k.overlap = 1e-6;
-  const double f1 = h.force<true>(k, 0.0, e);
+  const double f1 = h.force<true>(k, 0.0, e, dashpot);
   k.overlap = 4e-6;
-  const double f2 = h.force<true>(k, 0.0, e);
+  const double f2 = h.force<true>(k, 0.0, e, dashpot);
   CHECK(f2 / f1 == doctest::Approx(8.0).epsilon(1e-12));
   CHECK(f1 == doctest::Approx(4.0 / 3.0 * 1e9 * std::sqrt(0.5e-3) * std::pow(1e-6, 1.5)).epsilon(1e-12));
 }

@@ -279,7 +279,11 @@ private:
   double max_disp2_ = std::numeric_limits<double>::infinity();
   Energy ledger_;
   std::vector<EnergyTally> slab_tally_;
-  std::vector<double> block_acc_;  // per block: local dissipation, external work
+  std::vector<double> block_acc_;  // per block: local dissipation, external work, dashpot loss
+  // viscous parts of the contact force and torque per grain (track_energy): dashpot, and the
+  // tangential dashpot while sliding (booked as Coulomb loss)
+  std::vector<VecD> dash_f_, slip_f_;
+  std::vector<SpinD> dash_t_, slip_t_;
   std::vector<ErosionEvent<Dim>> erosion_log_;
   ErosionHandler erosion_handler_;
   std::string pending_error_;
@@ -379,6 +383,10 @@ private:
       t[i] = zero_spin<Dim>();
     }
     if (settings_.track_energy) {
+      dash_f_.assign(n, VecD::Zero());
+      dash_t_.assign(n, zero_spin<Dim>());
+      slip_f_.assign(n, VecD::Zero());
+      slip_t_.assign(n, zero_spin<Dim>());
       if (nl_.periodic) contacts<true, true>(dt_hist);
       else contacts<true, false>(dt_hist);
     } else {
@@ -470,6 +478,7 @@ private:
         const double rs = ri + rj;
         const double d2 = d.squaredNorm();
         if (d2 >= rs * rs) {
+          if constexpr (Track) tally.dissipated_friction += law_.released_energy(hist[q]);
           hist[q] = History{};
           continue;
         }
@@ -492,11 +501,22 @@ private:
         if constexpr (Law::has_rolling) k.w_rel = wi - wj;
         VecD fij;
         SpinD tii, tjj;
-        law_.template evaluate<Track>(k, hist[q], dt, tally, fij, tii, tjj);
+        ContactDashpot<Dim> dash;
+        law_.template evaluate<Track>(k, hist[q], dt, tally, fij, tii, tjj, dash);
         fi += fij;
         f[j] -= fij;
         ti += tii;
         t[j] += tjj;
+        if constexpr (Track) {  // same colouring as f: no write conflicts
+          dash_f_[i] += dash.force_i;
+          dash_f_[j] -= dash.force_i;
+          dash_t_[i] += dash.torque_i;
+          dash_t_[j] += dash.torque_j;
+          slip_f_[i] += dash.slip_force_i;
+          slip_f_[j] -= dash.slip_force_i;
+          slip_t_[i] += dash.slip_torque_i;
+          slip_t_[j] += dash.slip_torque_j;
+        }
       }
       f[i] += fi;
       t[i] += ti;
@@ -516,6 +536,7 @@ private:
         VecD nrm = VecD::Zero();
         const double s = wall.gap(xi, nrm);
         if (s >= ri) {
+          if constexpr (Track) tally.dissipated_friction += wall_law_.released_energy(nl_.wall_history[q]);
           nl_.wall_history[q] = History{};
           continue;
         }
@@ -533,9 +554,16 @@ private:
         if constexpr (Law::has_rolling) k.w_rel = p_.spin[i];
         VecD fij;
         SpinD tii, tjj;
-        wall_law_.template evaluate<Track>(k, nl_.wall_history[q], dt, tally, fij, tii, tjj);
+        ContactDashpot<Dim> dash;
+        wall_law_.template evaluate<Track>(k, nl_.wall_history[q], dt, tally, fij, tii, tjj, dash);
         p_.force[i] += fij;
         p_.torque[i] += tii;
+        if constexpr (Track) {
+          dash_f_[i] += dash.force_i;
+          dash_t_[i] += dash.torque_i;
+          slip_f_[i] += dash.slip_force_i;
+          slip_t_[i] += dash.slip_torque_i;
+        }
       }
     }
   }
@@ -547,7 +575,7 @@ private:
     const std::size_t n = p_.size();
     const std::size_t nb = blocks();
     const bool track = settings_.track_energy && Kick;
-    if (track) block_acc_.assign(2 * nb, 0.0);
+    if (track) block_acc_.assign(4 * nb, 0.0);
     const double alpha = settings_.local_damping;
     const double dt = dt_;
     const double kick = Drift ? dt_ : 0.5 * dt_;
@@ -560,7 +588,7 @@ private:
     for (std::ptrdiff_t b = 0; b < nbb; ++b) {
       const std::size_t lo = static_cast<std::size_t>(b) * block;
       const std::size_t hi = std::min(n, lo + block);
-      double diss = 0.0, work = 0.0;
+      double diss = 0.0, work = 0.0, visc = 0.0, slip = 0.0;
       for (std::size_t i = lo; i < hi; ++i) {
         VecD& f = p_.force[i];
         SpinD& t = p_.torque[i];
@@ -568,7 +596,8 @@ private:
         SpinD& w = p_.spin[i];
         // Energy bookkeeping: in velocity Verlet the work of a force F_n over the steps is
         // exactly sum F_n . v_n dt with the synchronised velocity v_n (the mean of the half-step
-        // velocities around it), so the effects' work and the local damping are booked with
+        // velocities around it), so the effects' work, the local damping and the contact
+        // dashpots (summed per grain in dash_f_: the pair sum of F_d . v_rel) are booked with
         // v after the kick.
         VecD fe = VecD::Zero();
         SpinD te = zero_spin<Dim>();
@@ -600,6 +629,8 @@ private:
         if (track) {
           work += (fe.dot(v) + spin_dot(te, w)) * dt;
           diss -= (floc.dot(v) + spin_dot(tloc, w)) * dt;
+          visc -= (dash_f_[i].dot(v) + spin_dot(dash_t_[i], w)) * dt;  // contact dashpots
+          slip -= (slip_f_[i].dot(v) + spin_dot(slip_t_[i], w)) * dt;
         }
         if constexpr (Drift) {
           const VecD dx = dt * v;
@@ -609,16 +640,21 @@ private:
         }
       }
       if (track) {
-        block_acc_[2 * static_cast<std::size_t>(b)] = diss;
-        block_acc_[2 * static_cast<std::size_t>(b) + 1] = work;
+        double* acc = &block_acc_[4 * static_cast<std::size_t>(b)];
+        acc[0] = diss;
+        acc[1] = work;
+        acc[2] = visc;
+        acc[3] = slip;
       }
     }
     (void)h;
     if constexpr (Drift) max_disp2_ = md2;
     if (track)
       for (std::size_t b = 0; b < nb; ++b) {
-        ledger_.dissipated_local += block_acc_[2 * b];
-        ledger_.external_work += block_acc_[2 * b + 1];
+        ledger_.dissipated_local += block_acc_[4 * b];
+        ledger_.external_work += block_acc_[4 * b + 1];
+        ledger_.dissipated_viscous += block_acc_[4 * b + 2];
+        ledger_.dissipated_friction += block_acc_[4 * b + 3];
       }
     if (bad != std::numeric_limits<std::size_t>::max() && pending_error_.empty()) {
       Fault fl{bad, 3};

@@ -29,7 +29,8 @@ struct HertzNormal {
   double stiffness(const ContactKinematics<Dim>& k) const { return stiffness_at(k.r_eff, k.overlap); }
 
   template <bool Track, int Dim>
-  SINKHOLE_DEM_INLINE double force(const ContactKinematics<Dim>& k, double dt, EnergyTally& e) const {
+  SINKHOLE_DEM_INLINE double force(const ContactKinematics<Dim>& k, double, EnergyTally& e,
+                                   double& dashpot) const {
     const double a = std::sqrt(k.r_eff * k.overlap);
     double fn = 4.0 / 3.0 * effective_modulus * a * k.overlap;
     if constexpr (Track) e.elastic_normal += 8.0 / 15.0 * effective_modulus * a * k.overlap * k.overlap;
@@ -39,7 +40,7 @@ struct HertzNormal {
       else c = 2.0 * std::sqrt(5.0 / 6.0) * damping.zeta() * std::sqrt(2.0 * effective_modulus * a * k.m_eff);
       const double fd = -c * k.vn;
       fn += fd;
-      if constexpr (Track) e.dissipated_viscous += -fd * k.vn * dt;
+      if constexpr (Track) dashpot = fd;
     }
     return fn;
   }
@@ -54,10 +55,12 @@ struct MindlinTangential {
 
   static History zero_history() { return History::Zero(); }
   double stiffness_estimate() const { return 0.0; }  // the normal part sets the time step
+  /// The Mindlin stiffness vanishes with the overlap: nothing is left when the contact opens.
+  double stored_energy(const History&) const { return 0.0; }
 
   template <bool Track>
   SINKHOLE_DEM_INLINE Vec<Dim> force(const ContactKinematics<Dim>& k, double fn, History& xi, double dt,
-                 EnergyTally& e) const {
+                 EnergyTally& e, DashpotForce<Dim>& dashpot) const {
     const double st = 8.0 * effective_shear_modulus * std::sqrt(k.r_eff * k.overlap);
     double c = 0.0;
     if (damping.active()) {
@@ -65,7 +68,7 @@ struct MindlinTangential {
       else c = 2.0 * std::sqrt(5.0 / 6.0) * damping.zeta() * std::sqrt(st * k.m_eff);
     }
     if (st <= 0.0) { xi.setZero(); return Vec<Dim>::Zero(); }
-    return detail::spring_slider<Track>(k, fn, xi, dt, st, c, mu, e);
+    return detail::spring_slider<Track>(k, fn, xi, dt, st, c, mu, e, dashpot);
   }
 };
 

@@ -46,6 +46,30 @@ struct EnergyTally {
   }
 };
 
+/// The viscous (dashpot) parts of one contact's force and torque, reported by the law parts
+/// when energy is tracked: System books their work with the synchronised velocities (velocity
+/// Verlet: the trapezoid rule on the drift, exact like the effects' work), not with the
+/// half-step velocities the dashpot sees (that would be off by about gamma dt / 2).
+template <int Dim>
+struct DashpotForce {
+  double normal = 0.0;                      // along n, on i
+  Vec<Dim> tangential = Vec<Dim>::Zero();   // on i, at the contact point, while sticking
+  Vec<Dim> slip = Vec<Dim>::Zero();         // the same while sliding: booked as Coulomb loss
+  Spin<Dim> rolling = zero_spin<Dim>();     // rolling-dashpot torque on i (j gets -rolling)
+};
+
+/// A contact's viscous force on i and torques on i and j, split into what is booked as
+/// dashpot loss and what is booked as Coulomb loss (the tangential dashpot while sliding).
+template <int Dim>
+struct ContactDashpot {
+  Vec<Dim> force_i = Vec<Dim>::Zero();
+  Spin<Dim> torque_i = zero_spin<Dim>();
+  Spin<Dim> torque_j = zero_spin<Dim>();
+  Vec<Dim> slip_force_i = Vec<Dim>::Zero();
+  Spin<Dim> slip_torque_i = zero_spin<Dim>();
+  Spin<Dim> slip_torque_j = zero_spin<Dim>();
+};
+
 /// Empty history for law parts that keep none.
 struct NoHistory {
   friend constexpr bool operator==(const NoHistory&, const NoHistory&) = default;

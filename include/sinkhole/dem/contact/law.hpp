@@ -3,13 +3,15 @@
 // (MercuryDPM style). A new law part is one header providing the interface below; the composed
 // law is a template argument of System, inlined in the contact loop (no virtual calls).
 //
-// Normal:     double force<Track>(kin, dt, tally)       normal force magnitude on i (+ = repulsive)
+// Normal:     double force<Track>(kin, dt, tally, dashpot&)   normal force magnitude on i (+ = repulsive)
 //             double stiffness(kin), stiffness_estimate()
 // Tangential: using History; History zero_history();
-//             Vec force<Track>(kin, fn, history&, dt, tally)   tangential force on i
-//             double stiffness_estimate()
+//             Vec force<Track>(kin, fn, history&, dt, tally, dashpot&)   tangential force on i
+//             double stiffness_estimate(), stored_energy(history)
 // Rolling:    using History; static constexpr bool active; History zero_history();
-//             Spin torque<Track>(kin, fn, kn, history&, dt, tally)  rolling torque on i
+//             Spin torque<Track>(kin, fn, kn, history&, dt, tally, dashpot&)  rolling torque on i
+// With Track, a part books elastic energy and friction losses in the tally and reports the
+// viscous part of its force in `dashpot` (see DashpotForce); without, it may ignore both.
 // Torques of the tangential force use lever arms r_i, r_j from the centres (LAMMPS convention).
 #include <type_traits>
 
@@ -55,18 +57,41 @@ struct ContactLaw {
   template <bool Track>
   SINKHOLE_DEM_INLINE void evaluate(const ContactKinematics<Dim>& k, History& h, double dt, EnergyTally& e,
                 Vec<Dim>& force_i, Spin<Dim>& torque_i, Spin<Dim>& torque_j) const {
-    const double fn = normal.template force<Track>(k, dt, e);
-    const Vec<Dim> ft = tangential.template force<Track>(k, fn, h.t, dt, e);
+    ContactDashpot<Dim> dash;
+    evaluate<Track>(k, h, dt, e, force_i, torque_i, torque_j, dash);
+  }
+
+  /// The same, and (with Track) the viscous parts of the force on i and of the torques on i
+  /// and j, whose work System books with the synchronised velocities.
+  template <bool Track>
+  SINKHOLE_DEM_INLINE void evaluate(const ContactKinematics<Dim>& k, History& h, double dt, EnergyTally& e,
+                Vec<Dim>& force_i, Spin<Dim>& torque_i, Spin<Dim>& torque_j, ContactDashpot<Dim>& dash) const {
+    DashpotForce<Dim> d;
+    const double fn = normal.template force<Track>(k, dt, e, d.normal);
+    const Vec<Dim> ft = tangential.template force<Track>(k, fn, h.t, dt, e, d);
     force_i = fn * k.n + ft;
     const Spin<Dim> nxf = torque_cross(k.n, ft);
     torque_i = -k.lever_i * nxf;
     torque_j = -k.lever_j * nxf;
     if constexpr (has_rolling) {
-      const Spin<Dim> m = rolling.template torque<Track>(k, fn, normal.stiffness(k), h.r, dt, e);
+      const Spin<Dim> m = rolling.template torque<Track>(k, fn, normal.stiffness(k), h.r, dt, e, d.rolling);
       torque_i += m;
       torque_j -= m;
     }
+    if constexpr (Track) {
+      dash.force_i = d.normal * k.n + d.tangential;
+      const Spin<Dim> nxd = torque_cross(k.n, d.tangential);
+      dash.torque_i = -k.lever_i * nxd + d.rolling;
+      dash.torque_j = -k.lever_j * nxd - d.rolling;
+      dash.slip_force_i = d.slip;
+      const Spin<Dim> nxs = torque_cross(k.n, d.slip);
+      dash.slip_torque_i = -k.lever_i * nxs;
+      dash.slip_torque_j = -k.lever_j * nxs;
+    }
   }
+
+  /// Energy still stored in a contact's history when it opens (then lost with the history).
+  double released_energy(const History& h) const { return tangential.stored_energy(h.t); }
 };
 
 /// The thesis's law (PFC linear, Table 5.1): linear spring kn, linear shear spring ks with

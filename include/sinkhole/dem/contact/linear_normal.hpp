@@ -21,8 +21,10 @@ struct LinearNormal {
   double stiffness(const ContactKinematics<Dim>&) const { return kn; }
 
   /// Normal force magnitude on i (positive = repulsive).
+  // `dashpot` receives the viscous part (with Track; its work is booked by System).
   template <bool Track, int Dim>
-  SINKHOLE_DEM_INLINE double force(const ContactKinematics<Dim>& k, double dt, EnergyTally& e) const {
+  SINKHOLE_DEM_INLINE double force(const ContactKinematics<Dim>& k, double, EnergyTally& e,
+                                   double& dashpot) const {
     double fn = kn * k.overlap;
     if constexpr (Track) e.elastic_normal += 0.5 * kn * k.overlap * k.overlap;
     if (damping.active()) {
@@ -30,7 +32,7 @@ struct LinearNormal {
       double fd = -c * k.vn;
       if (clip_tensile && fn + fd < 0.0) fd = -fn;
       fn += fd;
-      if constexpr (Track) e.dissipated_viscous += -fd * k.vn * dt;
+      if constexpr (Track) dashpot = fd;
     }
     return fn;
   }

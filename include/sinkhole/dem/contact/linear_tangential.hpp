@@ -20,12 +20,14 @@ struct LinearTangential {
 
   static History zero_history() { return History::Zero(); }
   double stiffness_estimate() const { return ks; }
+  /// Energy left in the spring when the contact opens (booked as Coulomb loss).
+  double stored_energy(const History& xi) const { return 0.5 * ks * xi.squaredNorm(); }
 
   template <bool Track>
   SINKHOLE_DEM_INLINE Vec<Dim> force(const ContactKinematics<Dim>& k, double fn, History& xi, double dt,
-                 EnergyTally& e) const {
+                 EnergyTally& e, DashpotForce<Dim>& dashpot) const {
     const double c = damping.active() ? damping.coefficient(ks, k.m_eff) : 0.0;
-    return detail::spring_slider<Track>(k, fn, xi, dt, ks, c, mu, e);
+    return detail::spring_slider<Track>(k, fn, xi, dt, ks, c, mu, e, dashpot);
   }
 };
 
@@ -35,8 +37,10 @@ struct Frictionless {
   using History = NoHistory;
   static History zero_history() { return {}; }
   double stiffness_estimate() const { return 0.0; }
+  double stored_energy(const History&) const { return 0.0; }
   template <bool Track>
-  SINKHOLE_DEM_INLINE Vec<Dim> force(const ContactKinematics<Dim>&, double, History&, double, EnergyTally&) const {
+  SINKHOLE_DEM_INLINE Vec<Dim> force(const ContactKinematics<Dim>&, double, History&, double, EnergyTally&,
+                                     DashpotForce<Dim>&) const {
     return Vec<Dim>::Zero();
   }
 };

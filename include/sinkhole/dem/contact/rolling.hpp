@@ -34,7 +34,7 @@ struct EpsdRolling {
 
   template <bool Track>
   SINKHOLE_DEM_INLINE Spin<Dim> torque(const ContactKinematics<Dim>& k, double fn, double kn, History& m, double dt,
-                   EnergyTally& e) const {
+                   EnergyTally& e, Spin<Dim>& dashpot) const {
     const Spin<Dim> wr = rolling_part(k.w_rel, k.n);
     const double kr = stiffness_factor * kn * mu_r * mu_r * k.r_eff * k.r_eff;
     if (kr <= 0.0) { m = zero_spin<Dim>(); return m; }
@@ -60,7 +60,7 @@ struct EpsdRolling {
       const double ir = 1.0 / (ti + tj);
       const double cr = 2.0 * eta_r * std::sqrt(ir * kr);
       md = -cr * wr;
-      if constexpr (Track) e.dissipated_viscous += cr * spin_norm2(wr) * dt;
+      if constexpr (Track) dashpot = md;
     }
     if constexpr (Track) e.elastic_rolling += 0.5 * spin_norm2(m) / kr;
     return m + md;
@@ -76,7 +76,7 @@ struct ConstantTorqueRolling {
 
   template <bool Track>
   SINKHOLE_DEM_INLINE Spin<Dim> torque(const ContactKinematics<Dim>& k, double fn, double, History&, double dt,
-                   EnergyTally& e) const {
+                   EnergyTally& e, Spin<Dim>&) const {
     const Spin<Dim> wr = rolling_part(k.w_rel, k.n);
     const double w2 = spin_norm2(wr);
     if (w2 <= 0.0 || fn <= 0.0) return zero_spin<Dim>();

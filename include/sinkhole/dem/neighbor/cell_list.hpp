@@ -127,11 +127,13 @@ public:
       std::size_t total = 1;
       for (int k = 0; k < Dim; ++k) {
         if (domain.periodic[k]) {
+          // Two cutoffs make the minimum image unique (a grain sees one image of another);
+          // with 1 or 2 cells per period the neighbour cells are visited once each.
           const int c = static_cast<int>(std::floor(domain.length(k) / cutoff));
-          require(c >= 3, "NeighborList: periodic direction " + std::to_string(k) + " is " +
+          require(c >= 2, "NeighborList: periodic direction " + std::to_string(k) + " is " +
                               std::to_string(domain.length(k)) +
-                              " m long; it must be at least 3 cutoffs (3 x (2 r_max + skin) = " +
-                              std::to_string(3 * cutoff) + " m)");
+                              " m long; it must be at least 2 cutoffs (2 x (2 r_max + skin) = " +
+                              std::to_string(2 * cutoff) + " m)");
           nc_[k] = c;
           cell_size_[k] = domain.length(k) / c;
           grid_lo_[k] = domain.lo[k];
@@ -225,6 +227,10 @@ public:
     if (domain.periodic[vz]) {
       colours = 3;
       slabs = 3 * (layers / 3);
+      if (slabs == 0) {  // fewer than 3 layers round a periodic vertical side: one serial slab
+        slabs = 1;
+        colours = 1;
+      }
     }
     slab_start.assign(static_cast<std::size_t>(slabs) + 1, 0);
     for (int s = 0; s < slabs; ++s) slab_start[s] = cell_start_[static_cast<std::size_t>(s) * per_layer];
@@ -283,10 +289,17 @@ private:
     return c;
   }
 
+  // Visits each cell adjacent to c (and c) once. A periodic direction with fewer than 3
+  // cells wraps onto itself: its offsets are 0, +1 (2 cells) or 0 (1 cell), not -1, 0, +1.
   template <class F>
   void for_each_neighbor_cell(const std::array<int, Dim>& c, F&& f) const {
-    std::array<int, Dim> o{};
-    o.fill(-1);
+    std::array<int, Dim> o{}, o_lo{}, o_hi{};
+    for (int k = 0; k < Dim; ++k) {
+      const bool short_period = period[k] > 0.0 && nc_[k] < 3;
+      o_lo[k] = short_period ? 0 : -1;
+      o_hi[k] = short_period ? nc_[k] - 1 : 1;
+    }
+    o = o_lo;
     for (;;) {
       std::size_t idx = 0;
       bool ok = true;
@@ -300,7 +313,7 @@ private:
       }
       if (ok) f(idx);
       int k = 0;
-      while (k < Dim && ++o[k] > 1) { o[k] = -1; ++k; }
+      while (k < Dim && ++o[k] > o_hi[k]) { o[k] = o_lo[k]; ++k; }
       if (k == Dim) break;
     }
   }
