@@ -236,6 +236,7 @@ inline double crown_slot_flow(double cell, double k, double r, double D, double 
 inline std::filesystem::path sweep_grid_defect(const KnobOptions& opt) {
   Table tab("darcy_grid_defect",
             {"knob: Darcy grid spacing at the defect (knob_value = cell size there, m; graded outwards)",
+             "error: |Q/Q_ref - 1| of the flow into the defect (Q_ref per method below)",
              "drained_circle: r' = 10 mm at h = 100 mm below a head boundary, error |Q/Q_images - 1|, reference "
              "Q_images = 2 pi k dphi / arccosh(h/r') (exact; Eq. 2.1's equivalent circle)",
              "crown_slot_*: impermeable pipe r = 25 mm, 6 mm crown slot, h_s = 250 mm, h_w = 450 mm, k = 9.1e-3 m/s "
