@@ -6,3 +6,8 @@ file(GLOB coupling_validation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 if(coupling_validation_sources)
   sinkhole_add_test(coupling_validation SOURCES ${coupling_validation_sources} LABELS validation TIMEOUT 3600)
 endif()
+# the scene fixtures read committed start states (benchmarks/peers/data) from the source tree
+target_compile_definitions(test_coupling PRIVATE SINKHOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET test_coupling_validation)
+  target_compile_definitions(test_coupling_validation PRIVATE SINKHOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
