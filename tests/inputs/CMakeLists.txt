@@ -1,7 +1,8 @@
 # Bad-input suite (label `inputs`): malformed sinkhole-calc invocations (calc_cases.cmake) and
-# malformed scene files for sinkhole-run (run_cases.cmake, scenes/bad/*.toml). Each case must give
-# exit status 2, one line on stderr naming the key or flag and the problem, nothing on stdout
-# (sinkhole-calc) and nothing written in its fresh working directory (no results/).
+# malformed scene files for sinkhole-run (run_cases.cmake, scenes/bad/*.toml listed in
+# scenes/bad/expected.tsv). Each case must give exit status 2, one line on stderr naming the key
+# or flag and the problem, nothing on stdout and nothing written in its fresh working directory
+# (no results/). test_scene_files checks the same scene files against the loader directly.
 
 # input_case(<name> EXE <target> MESSAGE <regex> ARGS <args...> [STDOUT_ANY] [KNOWN_BUG "why"]);
 # see run_input_case.sh. A KNOWN_BUG case is registered DISABLED (ctest lists it as "Not Run
@@ -24,6 +25,10 @@ endfunction()
 if(TARGET sinkhole-calc)
   include(${CMAKE_CURRENT_SOURCE_DIR}/calc_cases.cmake)
 endif()
-if(TARGET sinkhole-run AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run_cases.cmake)
+if(TARGET sinkhole-run)
   include(${CMAKE_CURRENT_SOURCE_DIR}/run_cases.cmake)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/sinkhole/scene/schema.hpp)
+  sinkhole_add_test(scene_files SOURCES test_scene_files.cpp LABELS inputs TIMEOUT 60)
+  target_compile_definitions(test_scene_files PRIVATE SINKHOLE_BAD_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad")
 endif()
