@@ -1,7 +1,8 @@
 # accuracy_cost: the measured error-versus-time map of the solver knobs (issue 7).
 sinkhole_add_benchmark(accuracy_cost SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-# Smoke test: the quick sweep runs and writes its CSVs (a few seconds).
+# Smoke test: the quick analytical and Darcy sweeps run and write their CSVs (a few seconds; the DEM
+# and coupled rows take minutes: tests/accuracy checks the presets on the short reference case).
 if(SINKHOLE_BUILD_TESTS)
-  add_test(NAME accuracy_cost_quick COMMAND accuracy_cost --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+  add_test(NAME accuracy_cost_quick COMMAND accuracy_cost --quick --only analytical,darcy --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
   set_tests_properties(accuracy_cost_quick PROPERTIES LABELS unit TIMEOUT 120)
 endif()
