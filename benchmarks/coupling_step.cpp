@@ -1,0 +1,114 @@
+// bench_coupling: one coupled step of guo-run4 (tests/coupling/guo_run4.hpp: 7,247 grains of
+// 1.5 mm, Table 5.1 contacts, 12 x 10 x 12 Darcy cells), broken into its parts:
+//   dem_step        one DEM step with gravity, supply layer and the frozen fluid force (the
+//                   coupling's add_force) -- 232,000 of them per 0.01 s coupling interval at
+//                   dt = 0.2 sqrt(m/k) = 4.3e-8 s;
+//   dem_step_dry    the same without the fluid (the dry scene);
+//   porosity_map    grains -> cells (exact sphere–box overlap);
+//   darcy_solve     steady solve, cold (uniform head) and warm (the last head, the loop's case);
+//   drag            buoyancy + drag of every grain from the frozen fields;
+//   exchange        the whole exchange (porosity, k, solve, fields, drag check).
+// Counters: projected_3s_h = the wall time for 3.0 s simulated from this part's time per call
+// (dem_step: 3.0 / dt calls; exchange: 300 calls); the sum of the two is the projection.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "guo_run4.hpp"
+
+using namespace sinkhole;
+
+namespace {
+guo::Run& scene(bool wet) {
+  static std::unique_ptr<guo::Run> w, d;
+  auto& r = wet ? w : d;
+  if (!r) {
+    guo::Params P;
+    P.wet = wet;
+    r = std::make_unique<guo::Run>(P);
+    if (wet) r->fluid()->exchange(r->system().particles(), 0.0);
+    for (int i = 0; i < 20; ++i) r->step();  // neighbour list built, first forces
+  }
+  return *r;
+}
+
+void dem_step(benchmark::State& st, bool wet) {
+  auto& run = scene(wet);
+  for (auto _ : st) run.step();
+  st.counters["dt_s"] = run.time_step();
+  st.counters["grains"] = static_cast<double>(run.system().size());
+  st.counters["particle_steps_per_s"] = benchmark::Counter(static_cast<double>(run.system().size()), benchmark::Counter::kIsIterationInvariantRate);
+  // (seconds per call) x (3.0 / dt calls) / 3600: an inverted rate of 3600 dt / 3.0 per call
+  st.counters["projected_3s_h"] = benchmark::Counter(3600.0 * run.time_step() / 3.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+void BM_dem_step(benchmark::State& st) { dem_step(st, true); }
+void BM_dem_step_dry(benchmark::State& st) { dem_step(st, false); }
+
+void BM_porosity_map(benchmark::State& st) {
+  auto& run = scene(true);
+  const auto& map = run.fluid()->porosity_map();
+  coupling::PorosityField f;
+  for (auto _ : st) {
+    map.map(run.system().particles(), f);
+    benchmark::DoNotOptimize(f.porosity.data());
+  }
+}
+
+void BM_darcy_solve(benchmark::State& st) {
+  auto& run = scene(true);
+  auto& flow = run.fluid()->flow();
+  const bool cold = st.range(0) == 0;
+  const auto head = flow.head();
+  int it = 0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    if (cold) flow.set_head(0.0);
+    else {
+      auto h = head;
+      for (std::size_t c = 0; c < h.size(); ++c) h[c] *= 1.0 + 1e-3 * std::sin(0.37 * static_cast<double>(c));  // a nearby field
+      flow.set_head(h);
+    }
+    st.ResumeTiming();
+    it = flow.solve_steady(run.fluid()->settings().solver).iterations;
+  }
+  flow.set_head(head);
+  st.counters["iterations"] = it;
+  st.counters["cells"] = static_cast<double>(flow.size());
+}
+
+void BM_drag(benchmark::State& st) {
+  auto& run = scene(true);
+  const auto& p = run.system().particles();
+  const auto* fluid = run.fluid();
+  for (auto _ : st) {
+    Vec<3> s = Vec<3>::Zero();
+    for (std::size_t i = 0; i < p.size(); ++i) s += fluid->fluid_force(p, i);
+    benchmark::DoNotOptimize(s);
+  }
+}
+
+void BM_exchange(benchmark::State& st) {
+  auto& run = scene(true);
+  auto* fluid = run.fluid();
+  coupling::PhaseTimes sum;
+  for (auto _ : st) {
+    const auto& r = fluid->exchange(run.system().particles(), run.system().time());
+    sum.porosity += r.seconds.porosity, sum.permeability += r.seconds.permeability, sum.solve += r.seconds.solve;
+    sum.fields += r.seconds.fields, sum.drag += r.seconds.drag;
+  }
+  const double n = static_cast<double>(st.iterations());
+  st.counters["porosity_ms"] = 1e3 * sum.porosity / n;
+  st.counters["permeability_ms"] = 1e3 * sum.permeability / n;
+  st.counters["solve_ms"] = 1e3 * sum.solve / n;
+  st.counters["fields_ms"] = 1e3 * sum.fields / n;
+  st.counters["drag_ms"] = 1e3 * sum.drag / n;
+  st.counters["projected_3s_h"] = benchmark::Counter(3600.0 / 300.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+}  // namespace
+
+BENCHMARK(BM_dem_step)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_dem_step_dry)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_porosity_map)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_darcy_solve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_drag)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_exchange)->Unit(benchmark::kMillisecond);
