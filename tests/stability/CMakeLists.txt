@@ -5,9 +5,21 @@
 # `stability;no_asan`: the sanitizers make them minutes long; the unit suites cover that code
 # under ASan).
 file(GLOB stability_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-set(stability_runs "stiff_contacts_*,slot_narrower_*,water_level_falling_*")
+set(stability_runs "stiff_contacts_*,slot_narrower_*,water_level_falling_*,coupled_run_with_1_and_2_threads_*")
 sinkhole_add_test(stability SOURCES ${stability_tests} LABELS stability TIMEOUT 120
                   ARGS --test-case-exclude=${stability_runs})
 add_test(NAME stability_runs COMMAND test_stability --test-case=${stability_runs}
          WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 set_tests_properties(stability_runs PROPERTIES LABELS "stability;no_asan" TIMEOUT 180)
+
+# A killed run loses nothing: SIGKILL mid-run, --resume, compare with an uninterrupted run bit
+# for bit; and 1 vs 2 threads (kill_resume.sh; needs sinkhole-run).
+if(TARGET sinkhole-run)
+  add_test(NAME stability_kill_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:sinkhole-run>
+                   ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_scene.toml)
+  set_tests_properties(stability_kill_resume PROPERTIES LABELS "stability;no_asan" TIMEOUT 600)
+  # Not yet run against sinkhole-run's --resume (written before sinkhole-run landed): disabled
+  # until checked once (docs/reliability.md).
+  set_tests_properties(stability_kill_resume PROPERTIES DISABLED TRUE)
+endif()

@@ -2,6 +2,8 @@
 //  12  the water level falls below the sand surface and on to the defect: the coupled DEM-Darcy
 //      run (coupling::DarcyCoupling with WaterLevel, Eqs. 3.6 / 4.8) records `water-below-sand`
 //      then `drained`, keeps the water balance, and carries on cleanly after the last event;
+//  1 vs 2 threads: a coupled run with enough grains for the threaded DEM loops gives bit-identical
+//      grains, heads and water level;
 //  NaN  a non-finite velocity or force is caught at the next step, naming the step, the grain
 //      and the quantity (dem/system.hpp); a non-finite head is refused naming the patch.
 // The contact stiffness is 1e4 N/m (not Table 5.1's 1e8) to keep the run to seconds; the test
@@ -10,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -155,4 +158,65 @@ TEST_CASE("non_finite_velocity_or_force_is_caught_at_the_next_step_naming_step_g
     CHECK(msg.find("'water'") != std::string::npos);
     CHECK(msg.find("not finite") != std::string::npos);
   }
+}
+
+TEST_CASE("coupled_run_with_1_and_2_threads_is_bit_identical") {
+  // 2D bed of 544 disks (above the DEM's 512-grain threshold for threading) in a 50 mm box,
+  // Darcy-consistent drag and buoyancy, a falling water level draining through a floor defect;
+  // 0.012 s with exchanges every 4 ms. Positions, velocities, spins, heads and the water level must
+  // agree to the bit.
+  auto run = [](int threads) {
+    const double Lx = 0.05, sand = 0.014;
+    dem::LinearLaw<2> law = dem::table_5_1_law<2>();
+    law.normal.kn = 1e4;
+    law.tangential.ks = 1e4;
+    dem::SystemSettings ss;
+    ss.threads = threads;
+    dem::System<2> sys(law, law, dem::Domain<2>{}, ss);
+    sys.walls().add_box(Vec<2>(0, 0), Vec<2>(Lx, 0.05), true);
+    for (int row = 0; row < 17; ++row)
+      for (int col = 0; col < 32; ++col)
+        sys.add_grain(Vec<2>(0.6 * d + col * 1.02 * d + (row % 2) * 0.25 * d, 0.55 * d + row * 1.02 * d),
+                      0.5 * d * (1.0 + 0.04 * std::sin(1.3 * (row * 32 + col))), rho_s);
+    sys.set_time_step(sys.auto_time_step());
+    darcy::Flow<Cartesian<2>> flow(darcy::Grid<Cartesian<2>>::uniform(Cartesian<2>{}, {0, 0}, {Lx, 0.03}, {10, 6}));
+    const auto top = flow.boundary().add_head("water", darcy::Side{1, true}, 0.04);
+    flow.boundary().add_defect("defect", darcy::Side{1, false},
+                               [&](const Vec<2>& x) { return std::abs(x.x() - 0.5 * Lx) < 3e-3; });
+    coupling::DarcyCoupling<Cartesian<2>>::Settings cs;
+    cs.interval = 0.004;
+    cs.law = {0.025, 0.4};
+    cs.top_patch = top;
+    cs.track_water_level = true;
+    cs.water.initial_level = 0.04;
+    cs.water.sand_surface = sand;
+    cs.water.area = 0.01;
+    cs.warn = [](const std::string&) {};
+    coupling::DarcyCoupling<Cartesian<2>> fluid(flow, cs);
+    dem::Gravity<2> g;
+    coupling::advance(sys, fluid, 0.012, g);
+    struct Out {
+      std::vector<double> state;
+      std::size_t steps;
+    } out{{}, sys.step_count()};
+    const auto& p = sys.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      out.state.push_back(static_cast<double>(p.id[i]));
+      for (int a = 0; a < 2; ++a) out.state.push_back(p.position[i][a]);
+      for (int a = 0; a < 2; ++a) out.state.push_back(p.velocity[i][a]);
+      out.state.push_back(p.spin[i]);
+    }
+    for (double h : flow.head()) out.state.push_back(h);
+    out.state.push_back(fluid.water().level());
+    out.state.push_back(fluid.water().outflow_volume());
+    return out;
+  };
+  const auto one = run(1), two = run(2);
+  REQUIRE(one.state.size() == two.state.size());
+  CHECK(one.steps == two.steps);
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < one.state.size(); ++k)
+    if (std::memcmp(&one.state[k], &two.state[k], sizeof(double)) != 0) ++differing;
+  MESSAGE("1 vs 2 threads: ", one.steps, " steps, ", one.state.size(), " values compared, ", differing, " differ");
+  CHECK(differing == 0);
 }
