@@ -1,11 +1,23 @@
 // bench_dem: one DEM step (contacts + integration, gravity) on settled packings, and the
 // neighbour rebuild. Args: N, OpenMP threads. Counters: particle_steps_per_s (wall clock),
-// bytes_per_grain (grain + neighbour + contact storage / N).
+// particle_steps_per_cpu_s (per CPU second of the whole process, all threads: on a loaded
+// machine the wall figure measures the load, this one the code), bytes_per_grain (grain +
+// neighbour + contact storage / N).
 #include <benchmark/benchmark.h>
+
+#include <ctime>
 
 #include "dem_packing.hpp"
 
 using namespace sinkhole;
+
+namespace {
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
 
 template <int Dim>
 static void BM_Step(benchmark::State& state) {
@@ -14,11 +26,15 @@ static void BM_Step(benchmark::State& state) {
   auto sys = bench::settled_packing<Dim>(n, threads);
   dem::Gravity<Dim> g;
   const std::size_t builds0 = sys.neighbor_list().build_count();
+  const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
     sys.step(g);
   }
+  const double cpu = process_cpu_seconds() - cpu0;
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["particle_steps_per_cpu_s"] =
+      static_cast<double>(n) * static_cast<double>(state.iterations()) / cpu;
   state.counters["bytes_per_grain"] = sys.bytes_per_grain();
   state.counters["contacts_per_grain"] = static_cast<double>(sys.contact_count()) / static_cast<double>(n);
   state.counters["pairs_per_grain"] =
@@ -31,11 +47,14 @@ static void BM_Rebuild(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   auto sys = bench::settled_packing<Dim>(n, threads, 50);
+  const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
     sys.rebuild();
   }
+  const double cpu = process_cpu_seconds() - cpu0;
   state.counters["grains_per_s"] =
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["grains_per_cpu_s"] = static_cast<double>(n) * static_cast<double>(state.iterations()) / cpu;
 }
 
 #define SINKHOLE_DEM_ARGS ->Args({1000, 1})->Args({1000, 2})->Args({10000, 1})->Args({10000, 2}) \

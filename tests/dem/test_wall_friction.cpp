@@ -104,11 +104,13 @@ void check_no_energy_gain(Target target, const char* name) {
 
 // A rotation-locked grain (infinite moment of inertia: a block, since a free sphere would
 // roll) at rest on a plane tilted by `angle`, dashpots e = 0.5; returns its displacement along
-// the slope after `time` seconds.
+// the slope after `time` seconds. Neither the slide criterion nor the acceleration depends on
+// the stiffness: kn = ks = 1e6 N/m gives a 10x longer step than Table 5.1's 1e8.
 template <int Dim>
 double block_slide(double angle, double time) {
   using VecD = Vec<Dim>;
   LinearLaw<Dim> law = table_5_1_law<Dim>();
+  law.normal.kn = law.tangential.ks = 1e6;
   law.normal.damping = ViscousDamping::restitution(0.5);
   law.tangential.damping = ViscousDamping::restitution(0.5);
   System<Dim> sys(law, law, Domain<Dim>{}, undamped());

@@ -289,6 +289,7 @@ private:
   std::string pending_error_;
 
   std::size_t blocks() const { return (p_.size() + block - 1) / block; }
+  static double sign_of(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
 
   void check_dt() {
     const double m = min_movable_mass();
@@ -488,7 +489,7 @@ private:
         if (dist > 0.0) k.n = d * (1.0 / dist);
         else k.n = VecD::UnitX();
         k.overlap = rs - dist;
-        k.r_eff = ri * rj / rs;
+        if constexpr (Law::uses_effective_radius) k.r_eff = ri * rj / rs;
         k.m_eff = 1.0 / imsum;
         k.lever_i = ri;
         k.lever_j = rj;
@@ -608,15 +609,12 @@ private:
         }
         VecD floc = VecD::Zero();
         SpinD tloc = zero_spin<Dim>();
-        if (alpha > 0.0) {
-          for (int a = 0; a < Dim; ++a) {
-            const double s = v[a] > 0.0 ? 1.0 : (v[a] < 0.0 ? -1.0 : 0.0);
-            floc[a] = -alpha * std::abs(f[a]) * s;
-          }
+        if (alpha > 0.0) {  // branch-free signs: the velocities of a settled bed are noise
+          for (int a = 0; a < Dim; ++a) floc[a] = -alpha * std::abs(f[a]) * sign_of(v[a]);
           if constexpr (Dim == 2) {
-            tloc = -alpha * std::abs(t) * (w > 0.0 ? 1.0 : (w < 0.0 ? -1.0 : 0.0));
+            tloc = -alpha * std::abs(t) * sign_of(w);
           } else {
-            for (int a = 0; a < 3; ++a) tloc[a] = -alpha * std::abs(t[a]) * (w[a] > 0.0 ? 1.0 : (w[a] < 0.0 ? -1.0 : 0.0));
+            for (int a = 0; a < 3; ++a) tloc[a] = -alpha * std::abs(t[a]) * sign_of(w[a]);
           }
           f += floc;
           t += tloc;

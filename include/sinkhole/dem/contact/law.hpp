@@ -23,6 +23,14 @@
 
 namespace sinkhole::dem {
 
+/// Whether a law part reads ContactKinematics::r_eff (a part may say it does not with
+/// `static constexpr bool uses_effective_radius = false;` and spare the contact loop a division).
+template <class Part>
+constexpr bool part_uses_effective_radius() {
+  if constexpr (requires { Part::uses_effective_radius; }) return Part::uses_effective_radius;
+  else return true;
+}
+
 template <int Dim, class Normal, class Tangential, class Rolling = NoRolling<Dim>>
 struct ContactLaw {
   using NormalPart = Normal;
@@ -30,6 +38,9 @@ struct ContactLaw {
   using RollingPart = Rolling;
   static constexpr int dim = Dim;
   static constexpr bool has_rolling = Rolling::active;
+  static constexpr bool uses_effective_radius = part_uses_effective_radius<Normal>() ||
+                                                part_uses_effective_radius<Tangential>() ||
+                                                (has_rolling && part_uses_effective_radius<Rolling>());
 
   Normal normal{};
   Tangential tangential{};

@@ -11,6 +11,7 @@
 namespace sinkhole::dem {
 
 struct LinearNormal {
+  static constexpr bool uses_effective_radius = false;
   double kn = 1.0e8;          // N/m
   ViscousDamping damping{};   // none by default
   bool clip_tensile = false;

@@ -14,6 +14,7 @@ namespace sinkhole::dem {
 template <int Dim>
 struct LinearTangential {
   using History = Vec<Dim>;
+  static constexpr bool uses_effective_radius = false;
   double ks = 1.0e8;          // N/m
   double mu = 0.5;            // Coulomb friction coefficient
   ViscousDamping damping{};   // c_t = gamma_t m_eff, or from a restitution with ks
@@ -35,6 +36,7 @@ struct LinearTangential {
 template <int Dim>
 struct Frictionless {
   using History = NoHistory;
+  static constexpr bool uses_effective_radius = false;
   static History zero_history() { return {}; }
   double stiffness_estimate() const { return 0.0; }
   double stored_energy(const History&) const { return 0.0; }
