@@ -118,7 +118,9 @@ void BM_ExplicitB1(benchmark::State& state) {
   orifice_bcs(flow, 0.1);
   flow.set_head(0.12);
   const double dt = 0.9 * flow.explicit_step_limit();
-  const long steps = 50;  // per call (a coupling interval is ~3e5 steps; amortises the per-call set-up)
+  // per call: amortises the per-call set-up (E15 limit, B.1 rows of the boundary cells: about 15
+  // steps' worth at 100^3); a coupling interval at the E15 step is ~4e8 steps
+  const long steps = 400;
   double cpu = 0.0;
   for (auto _ : state) {
     const double t0 = cpu_now();

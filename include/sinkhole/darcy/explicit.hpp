@@ -253,6 +253,29 @@ inline void refuse_step(double dt, double limit, const char* which) {
   require(dt > 0.0 && std::isfinite(dt), "darcy explicit: dt must be > 0 and finite");
 }
 
+/// Eq. B.1 along one row of a uniform Cartesian grid, cells 1 ... m after the pointers' cell 0
+/// (the row's boundary cell, updated elsewhere). Every neighbour has its
+/// own restrict pointer so that the loop vectorises without run-time alias checks; w holds
+/// 1/dx_a^2 and 1/(4 dx_a^2) for a = x, y, z. (In 2D the z pointers are unused.)
+template <int Dim, bool Source>
+inline void b1_row_uniform(std::size_t m, const double* __restrict P, const double* __restrict Ps,
+                           const double* __restrict Pn, const double* __restrict Pb, const double* __restrict Pt,
+                           const double* __restrict X, const double* __restrict Y, const double* __restrict Ys,
+                           const double* __restrict Yn, const double* __restrict Z, const double* __restrict Zb,
+                           const double* __restrict Zt, const double* __restrict F, const double* __restrict Q,
+                           double* __restrict O, std::array<double, 6> w) {
+  const double ax2 = w[0], ay2 = w[1], az2 = w[2], ax4 = w[3], ay4 = w[4], az4 = w[5];
+  for (std::size_t i = 1; i <= m; ++i) {
+    const double pc = P[i];
+    double r = 0.0;
+    if constexpr (Source) r = Q[i];
+    r += (X[i + 1] - X[i - 1]) * (P[i + 1] - P[i - 1]) * ax4 + X[i] * (P[i + 1] - 2.0 * pc + P[i - 1]) * ax2;
+    r += (Yn[i] - Ys[i]) * (Pn[i] - Ps[i]) * ay4 + Y[i] * (Pn[i] - 2.0 * pc + Ps[i]) * ay2;
+    if constexpr (Dim == 3) r += (Zt[i] - Zb[i]) * (Pt[i] - Pb[i]) * az4 + Z[i] * (Pt[i] - 2.0 * pc + Pb[i]) * az2;
+    O[i] = pc + F[i] * r;
+  }
+}
+
 /// Fast interior update for uniform Cartesian grids (exactly Eq. B.1); returns false if not
 /// applicable. Boundary cells are left to the general path.
 template <class Coord>
@@ -283,18 +306,11 @@ bool b1_interior_uniform(const Grid<Coord>& g, const Fields<Coord::dim>& f, cons
     const std::size_t sy = st[1], sz = st[Dim - 1];
     const double ax2 = inv_dx2[0], ay2 = inv_dx2[1], az2 = inv_dx2[Dim - 1];
     const double ax4 = inv_4dx2[0], ay4 = inv_4dx2[1], az4 = inv_4dx2[Dim - 1];
-    // Eq. B.1, one row of interior cells
-    auto row = [&](std::size_t c0, auto source) {
-      for (std::size_t c = c0 + 1; c < c0 + n0 - 1; ++c) {
-        const double pc = p[c];
-        double r = 0.0;
-        if constexpr (decltype(source)::value) r = q[c];
-        r += (kx[c + 1] - kx[c - 1]) * (p[c + 1] - p[c - 1]) * ax4 + kx[c] * (p[c + 1] - 2.0 * pc + p[c - 1]) * ax2;
-        r += (ky[c + sy] - ky[c - sy]) * (p[c + sy] - p[c - sy]) * ay4 + ky[c] * (p[c + sy] - 2.0 * pc + p[c - sy]) * ay2;
-        if constexpr (Dim == 3)
-          r += (kz[c + sz] - kz[c - sz]) * (p[c + sz] - p[c - sz]) * az4 + kz[c] * (p[c + sz] - 2.0 * pc + p[c - sz]) * az2;
-        o[c] = pc + fac[c] * r;
-      }
+    // Eq. B.1, one row of interior cells (c0 + 1 ... c0 + n0 - 2), pointers per neighbour
+    auto row = [&](std::size_t c, auto source) {
+      b1_row_uniform<Dim, decltype(source)::value>(n0 - 2, p + c, p + c - sy, p + c + sy, p + c - sz, p + c + sz, kx + c,
+                                                   ky + c, ky + c - sy, ky + c + sy, kz + c, kz + c - sz, kz + c + sz,
+                                                   fac + c, q + c, o + c, {ax2, ay2, az2, ax4, ay4, az4});
     };
     auto rows = [&](auto source) {
       if constexpr (Dim == 2) {
