@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "sinkhole/dem.hpp"
 
@@ -112,11 +113,23 @@ void check_order_two(F error_at, const char* what, int dim) {
   const double dts[3] = {tc / 11.5, tc / 22.5, tc / 44.5};
   double e[3];
   for (int k = 0; k < 3; ++k) e[k] = error_at(dts[k]);
-  const double o1 = std::log(e[0] / e[1]) / std::log(dts[0] / dts[1]);
-  const double o2 = std::log(e[1] / e[2]) / std::log(dts[1] / dts[2]);
-  INFO(what, " Dim=", dim, " errors ", e[0], " ", e[1], " ", e[2], " orders ", o1, " ", o2);
-  CHECK(o1 == doctest::Approx(2.0).epsilon(0.15));
-  CHECK(o2 == doctest::Approx(2.0).epsilon(0.15));
+  // observed order: least-squares slope of ln(error) against ln(dt) over the three steps (the
+  // pack's collision sequence changes with dt, so one pair of steps alone is noisy)
+  double mx = 0.0, my = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    mx += std::log(dts[k]) / 3.0;
+    my += std::log(e[k]) / 3.0;
+  }
+  double sxy = 0.0, sxx = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    sxy += (std::log(dts[k]) - mx) * (std::log(e[k]) - my);
+    sxx += (std::log(dts[k]) - mx) * (std::log(dts[k]) - mx);
+  }
+  const double order = sxy / sxx;
+  MESSAGE(std::string(what), " Dim=", dim, " errors ", e[0], " ", e[1], " ", e[2], " observed order ", order);
+  CHECK(std::abs(order - 2.0) < 0.3);  // issue 3: order 2 +/- 0.3
+  CHECK(e[1] < e[0]);
+  CHECK(e[2] < e[1]);
   // bounded by the entry/exit impulse error of the trapezoidal kick: (omega dt)^2 / 8 each,
   // omega = sqrt(kn / m_eff) (relative-frame energy is at most the total energy)
   const double m = 2650.0 * sphere_volume(r);
