@@ -1,0 +1,22 @@
+#include "kinds.hpp"
+
+namespace sinkhole::run {
+
+scene::RunSummary run_dry_2d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_dry_3d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_wet_3d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_supply_3d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_level_2d(const scene::Config&, const std::string&, scene::RunOptions);
+
+const std::vector<Kind>& kinds() {
+  static const std::vector<Kind> k{
+      {2, {"gravity", "walls"}, run_dry_2d},
+      {3, {"gravity", "walls"}, run_dry_3d},
+      {3, {"gravity", "walls", "darcy", "buoyancy"}, run_wet_3d},
+      {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_supply_3d},
+      {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_level_2d},
+  };
+  return k;
+}
+
+}  // namespace sinkhole::run

@@ -1,0 +1,105 @@
+#pragma once
+// The scene-file schema of sinkhole-run: every key a scene file may hold, with its unit, default
+// and valid range. docs/scenes.md is generated from scene_schema() (schema_markdown()).
+//
+// Geometry (DEM convention: the last axis is vertical, the floor at 0):
+//   [box]    a container width (x) x depth (y, 3D only) x height, optionally periodic sideways;
+//   [bed]    grains packed layer by layer (dem/packing.hpp) from the floor to bed.height;
+//   [defect] a hole in the floor (a slot in 2D, a square or circular orifice in 3D) or in the side
+//            wall x = 0 (a lateral orifice, Ch. 5) -- closed while packing, opened at t = 0;
+//   [water]  the reservoir above the sand (its depth, a constant or falling level), the calibrated
+//            conductivity k0 at the bed's porosity, and an optional inlet in the floor whose head
+//            rises with time (the jet column);
+//   [darcy]  the grid (Cartesian cells of darcy.cell_size over the bed) and the coupling interval.
+#include <string>
+
+#include "../core/unit_string.hpp"
+#include "config.hpp"
+
+namespace sinkhole::scene {
+
+namespace dims {
+namespace ut = units_text;
+inline constexpr ut::Dimension length = ut::length_dim;
+inline constexpr ut::Dimension time = ut::time_dim;
+inline constexpr ut::Dimension area = ut::length_dim.pow(2);
+inline constexpr ut::Dimension velocity = ut::length_dim * ut::time_dim.pow(-1);
+inline constexpr ut::Dimension density = ut::mass_dim * ut::length_dim.pow(-3);
+inline constexpr ut::Dimension stiffness = ut::mass_dim * ut::time_dim.pow(-2);
+}  // namespace dims
+
+/// The effect names a scene file may list in `effects`.
+inline const std::vector<std::string>& effect_names() {
+  static const std::vector<std::string> names{"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"};
+  return names;
+}
+
+inline Schema scene_schema() {
+  const double inf = std::numeric_limits<double>::infinity();
+  Schema s;
+  auto text_any = [](std::string key, std::string def, std::string what) {
+    return text_key(std::move(key), std::move(def), {}, std::move(what));
+  };
+  // ---- the scene ----
+  s.push_back(text_any("name", "", "scene name: the output folder results/<name>/"));
+  s.push_back(text_any("description", "-", "one line shown in the run's summary"));
+  s.push_back(integer_key("dimension", "", "2 (disks in a slab one diameter thick) or 3 (spheres)", 2, 3));
+  s.push_back(list_key("effects", "gravity,walls", effect_names(),
+                       "effects instantiated at compile time; sinkhole-run offers 2D and 3D [gravity, walls], "
+                       "3D [gravity, walls, darcy, buoyancy], 3D [... , supply], 2D [... , supply, water-level]"));
+  // ---- box ----
+  s.push_back(quantity_key("box.width", dims::length, "", "container extent along x", 0, inf, false));
+  s.push_back(quantity_key("box.depth", dims::length, "0 m", "container extent along y (3D; required > 0 there)", 0, inf));
+  s.push_back(quantity_key("box.height", dims::length, "", "container height (vertical)", 0, inf, false));
+  s.push_back(bool_key("box.periodic", "false", "horizontal sides periodic (no side walls, no wall friction)"));
+  // ---- bed ----
+  s.push_back(quantity_key("bed.height", dims::length, "", "bed top above the floor (packing target)", 0, inf, false));
+  s.push_back(quantity_key("bed.diameter", dims::length, "", "grain diameter (mean of the uniform spread)", 0, inf, false));
+  s.push_back(number_key("bed.spread", "0", "diameters uniform in d (1 -/+ spread) by number", 0, 0.5));
+  s.push_back(quantity_key("bed.density", dims::density, "2650 kg/m^3", "grain density (Table 5.1: 2650; Table 7.1: 2600)", 0, inf, false));
+  s.push_back(number_key("bed.porosity", "0.4", "packing target porosity (areal in 2D)", 0, 1, false, false));
+  s.push_back(integer_key("bed.seed", "1", "random seed of the packing", 0, 9e15));
+  s.push_back(integer_key("bed.settle_steps", "20000", "most steps of the packing's final settling", 0, 1e9));
+  // ---- contact (Table 5.1) ----
+  s.push_back(quantity_key("contact.normal_stiffness", dims::stiffness, "1e8 N/m", "linear normal stiffness kn (grains and walls)", 0, inf, false));
+  s.push_back(quantity_key("contact.shear_stiffness", dims::stiffness, "1e8 N/m", "linear tangential stiffness ks", 0, inf, false));
+  s.push_back(number_key("contact.friction", "0.5", "Coulomb friction coefficient (grains and walls)", 0, 10));
+  s.push_back(number_key("contact.local_damping", "0.1", "PFC local damping alpha (Table 5.1)", 0, 1, true, false));
+  s.push_back(number_key("contact.time_step_safety", "0.2", "dt = safety sqrt(m_min / k_max)", 0, 1, false, true));
+  s.push_back(quantity_key("contact.skin", dims::length, "0 m", "Verlet skin; 0 = 0.1 d", 0, inf));
+  // ---- defect ----
+  s.push_back(text_key("defect.kind", "none", {"none", "floor", "side"},
+                       "where the hole is: none, the floor (centred), or the side wall x = 0 (lateral orifice)"));
+  s.push_back(text_key("defect.shape", "slot", {"slot", "square", "circle"}, "slot (2D); square or circle (3D)"));
+  s.push_back(quantity_key("defect.size", dims::length, "0 m", "slot width, square side or circle diameter", 0, inf));
+  s.push_back(quantity_key("defect.height", dims::length, "0 m", "side orifice: centre height above the floor", 0, inf));
+  s.push_back(quantity_key("defect.offset", dims::length, "0 m", "floor hole: centre offset along x from the box centre"));
+  // ---- water ----
+  s.push_back(quantity_key("water.depth", dims::length, "0 m", "initial water depth above the sand surface", 0, inf));
+  s.push_back(quantity_key("water.conductivity", dims::velocity, "0.025 m/s", "k0: hydraulic conductivity at the packed porosity (Ch. 5: 0.025, Sec. 7.3.2: 0.074)", 0, inf, false));
+  s.push_back(quantity_key("water.reservoir_area", dims::area, "0 m^2", "plan area of the reservoir (2D: m^2 per m); 0 = the box's", 0, inf));
+  s.push_back(quantity_key("water.inlet_head", dims::length, "0 m", "floor inlet: total head above the initial free surface at t = 0 (0 and rate 0: no inlet)"));
+  s.push_back(quantity_key("water.inlet_head_rate", dims::velocity, "0 m/s", "rise of the inlet head per second"));
+  s.push_back(quantity_key("water.inlet_size", dims::length, "0 m", "inlet width (2D) or side (3D) centred in the floor; 0 = the whole floor", 0, inf));
+  // ---- darcy ----
+  s.push_back(quantity_key("darcy.cell_size", dims::length, "0 m", "grid cell size; 0 = min(2 d, defect / 3)", 0, inf));
+  s.push_back(quantity_key("darcy.interval", dims::time, "0.01 s", "coupling interval (Appendix B)", 0, inf, false));
+  s.push_back(number_key("darcy.tolerance", "1e-10", "relative residual of the steady solve", 0, 1e-2, false));
+  // ---- supply ----
+  s.push_back(quantity_key("supply.thickness", dims::length, "0 m", "insertion box above the sand surface; 0 = 4 d", 0, inf));
+  // ---- run ----
+  s.push_back(quantity_key("run.duration", dims::time, "", "simulated time (sinkhole-run --until overrides)", 0, inf, false));
+  s.push_back(quantity_key("run.window_start", dims::time, "-1 s", "averaging window start; < 0 = automatic (second half of the run)"));
+  s.push_back(quantity_key("run.window_end", dims::time, "-1 s", "averaging window end; < 0 = the end of the run"));
+  s.push_back(integer_key("run.threads", "1", "OpenMP threads (sinkhole-run --threads overrides)", 1, 256));
+  s.push_back(quantity_key("run.jam_time", dims::time, "0.2 s", "no grain lost for this long with an open defect: `jammed`", 0, inf, false));
+  // ---- output ----
+  s.push_back(quantity_key("output.every", dims::time, "0.005 s", "interval of the timeseries.csv rows", 0, inf, false));
+  s.push_back(integer_key("output.snapshot_every", "0", "VTK snapshot every N steps; 0 = first and last only", 0, 9e15));
+  s.push_back(quantity_key("output.checkpoint_every", dims::time, "0.1 s", "write checkpoint.bin every this much simulated time", 0, inf, false));
+  s.push_back(number_key("output.checkpoint_minutes", "5", "also write one at the next sync point after this many wall minutes", 0, inf, false));
+  s.push_back(quantity_key("output.sync_every", dims::time, "0.02 s", "sync points (state re-seated from its saved form; see docs/scenes.md)", 0, inf, false));
+  return s;
+}
+
+}  // namespace sinkhole::scene

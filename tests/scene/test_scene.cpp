@@ -1,0 +1,179 @@
+// Scene<Dim, Coord, Effects...>: effects named at compile time; exact save / restore.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <type_traits>
+
+#include <sinkhole/scene.hpp>
+
+using namespace sinkhole;
+using scene::Config;
+
+namespace {
+
+using Dry2 = scene::Scene<2, Cartesian<2>, scene::Gravity, scene::Walls>;
+using Wet2 = scene::Scene<2, Cartesian<2>, scene::Gravity, scene::Walls, scene::DarcyFlow<>, scene::Buoyancy,
+                          scene::Supply, scene::WaterLevel>;
+
+// A small 2D bed (about 100 disks) over a floor slot, under water, softened contacts.
+const char* small_scene = R"(
+name = "test-small"
+dimension = 2
+effects = ["gravity", "walls", "darcy", "buoyancy", "supply", "water-level"]
+[box]
+width = "20 mm"
+height = "40 mm"
+[bed]
+height = "14 mm"
+diameter = "2 mm"
+porosity = 0.2
+settle_steps = 4000
+[contact]
+normal_stiffness = "1e5 N/m"
+shear_stiffness = "1e5 N/m"
+[defect]
+kind = "floor"
+size = "8 mm"
+[water]
+depth = "10 mm"
+[run]
+duration = "0.05 s"
+)";
+
+Config config(const std::string& text, const std::string& effects = "") {
+  std::string t = text;
+  if (!effects.empty()) {
+    const auto a = t.find("effects = ");
+    const auto b = t.find('\n', a);
+    t.replace(a, b - a, "effects = " + effects);
+  }
+  return scene::parse_config(t, "test.toml", scene::scene_schema());
+}
+
+}  // namespace
+
+TEST_CASE("a dry scene type holds no Darcy state") {
+  static_assert(!Dry2::has_darcy);
+  static_assert(std::is_void_v<Dry2::DarcyEffect>);
+  static_assert(Wet2::has_darcy && Wet2::has<scene::Supply>);
+  // The dry scene's effect states are empty structs: the scene is the System plus the config.
+  static_assert(std::is_empty_v<scene::Gravity::State<2, Cartesian<2>>> == false);  // holds g
+  static_assert(sizeof(std::tuple_element_t<0, Dry2::States>) == sizeof(dem::Gravity<2>));
+  static_assert(sizeof(Dry2::States) <= sizeof(dem::Gravity<2>) + sizeof(std::size_t) + 8);
+  static_assert(sizeof(Dry2) < sizeof(Wet2));
+  CHECK(sizeof(Dry2::States) < 64);
+}
+
+TEST_CASE("scene_schema_rejects_a_defect_wider_than_the_box") {
+  std::string t = small_scene;
+  t.replace(t.find("size = \"8 mm\""), 13, "size = \"30 mm\"");
+  const Config c = config(t);
+  try {
+    Wet2 s(c);
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find("defect.size") != std::string::npos);
+    CHECK(std::string(e.what()).find("test.toml:") == 0);
+  }
+}
+
+TEST_CASE("save_then_restore_continues_bit_identically") {
+  const Config c = config(small_scene);
+  Wet2 a(c);
+  a.advance(0.01);
+  io::ArchiveWriter w;
+  a.save(w);
+  io::ArchiveReader r(w.finish(), "mem");
+  Wet2 b(c, r);
+  r.expect_end();
+  io::ArchiveWriter w2;
+  b.save(w2);
+  io::ArchiveReader r2(w2.finish(), "mem");
+  Wet2 a2(c, r2);  // a's twin through the same path
+  a2.advance(0.01);
+  b.advance(0.01);
+  REQUIRE(a2.system().size() == b.system().size());
+  for (std::size_t i = 0; i < b.system().size(); ++i) {
+    REQUIRE(a2.system().particles().id[i] == b.system().particles().id[i]);
+    CHECK(a2.system().particles().position[i] == b.system().particles().position[i]);
+  }
+  CHECK(a2.water_volume() == b.water_volume());
+  CHECK(a2.sand_volume() == b.sand_volume());
+}
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("sinkhole_test_scene_" + name);
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+// The small scene with sync points and checkpoints every 10 ms, run to 40 ms.
+std::string run_text() {
+  std::string t = small_scene;
+  t.replace(t.find("duration = \"0.05 s\""), 19, "duration = \"0.04 s\"");
+  t += "[output]\nevery = \"0.002 s\"\nsync_every = \"0.01 s\"\ncheckpoint_every = \"0.01 s\"\n";
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("docs_scenes_md_lists_the_current_schema") {
+  const std::string doc = slurp(std::filesystem::path(SINKHOLE_SOURCE_DIR) / "docs" / "scenes.md");
+  const std::string table = scene::schema_markdown(scene::scene_schema());
+  CHECK_MESSAGE(doc.find("<!-- keys:begin -->\n" + table + "<!-- keys:end -->") != std::string::npos,
+                "regenerate the key table of docs/scenes.md with sinkhole-run --schema");
+}
+
+TEST_CASE("a_run_stopped_after_a_checkpoint_and_resumed_matches_the_uninterrupted_run") {
+  const std::string text = run_text();
+  const Config c = scene::parse_config(text, "run.toml", scene::scene_schema());
+  scene::RunOptions o;
+  o.progress = false;
+  o.out = fresh_dir("whole");
+  const auto whole = scene::run_scene<Wet2>(c, text, o);
+  CHECK(whole.completed);
+  CHECK(whole.per_unit_width);
+  CHECK(whole.simulated_seconds == doctest::Approx(0.04).epsilon(1e-6));
+
+  scene::RunOptions k = o;
+  k.out = fresh_dir("killed");
+  k.stop_after_sync = [](double t) { return t > 0.015; };  // "killed" after the checkpoint at 20 ms
+  const auto part = scene::run_scene<Wet2>(c, text, k);
+  CHECK_FALSE(part.completed);
+  CHECK(std::filesystem::exists(k.out / "checkpoint.bin"));
+  CHECK_FALSE(std::filesystem::exists(k.out / "summary.json"));
+  scene::RunOptions r = o;
+  r.out = k.out;
+  r.resume = true;
+  const auto resumed = scene::run_scene<Wet2>(c, text, r);
+  CHECK(resumed.completed);
+  const std::string a = slurp(o.out / "timeseries.csv"), b = slurp(k.out / "timeseries.csv");
+  CHECK(a.size() > 200);
+  CHECK(a == b);
+  CHECK(resumed.sand_rate == whole.sand_rate);
+  CHECK(resumed.water_rate == whole.water_rate);
+  CHECK(resumed.grains == whole.grains);
+
+  // summary.json holds exactly the keys of issue 5
+  const std::string js = slurp(o.out / "summary.json");
+  std::set<std::string> keys;
+  for (std::size_t p = js.find("\n  \""); p != std::string::npos; p = js.find("\n  \"", p + 1))
+    keys.insert(js.substr(p + 4, js.find('"', p + 4) - p - 4));
+  CHECK(keys == std::set<std::string>{"sand_rate", "water_rate", "window", "ratio", "erosion_angle_deg", "max_re",
+                                      "grains", "simulated_seconds", "wall_seconds", "particle_steps_per_s", "events",
+                                      "per_unit_width"});
+  CHECK(whole.water_rate > 0.0);  // water drains through the slot
+}
