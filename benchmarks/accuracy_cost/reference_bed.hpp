@@ -10,9 +10,9 @@
 //   settled under gravity with the slot closed.
 // Physics: Table 5.1 linear law (kn = ks, friction 0.5), PFC local damping 0.1. The bed settles for
 //   0.12 s at kn = 1e5 N/m (overlaps below 1e-5 d_p even there) with local damping 0.3, to a
-//   kinetic energy below 1e-10 J, and is then stiffened in stages to 1e8 N/m; every knob run sets
-//   its own stiffness, step, skin and damping 0.1 (a softer run sags by its larger overlaps,
-//   below 1e-4 d_p at 1e6 N/m).
+//   kinetic energy of about 1e-9 J (1e-5 J while the rows fall), and is then stiffened in stages to
+//   1e8 N/m; every knob run sets its own stiffness, step, skin and damping 0.1 (a softer run sags
+//   by its larger overlaps, below 1e-6 d_p at 1e6 N/m).
 // Cost is measured as the CPU seconds of the single-threaded run (cpu_seconds()): on the shared
 //   build machine the wall clock of a run varies several-fold with the other jobs.
 // The window (common to every knob): the slot opens at t = 0 of the shared state and the run

@@ -39,9 +39,11 @@ inline const char* porosity_map_name(PorosityMapChoice m) {
   return "";
 }
 
-/// One preset: the knob values and the errors measured with them on the reference case (2D silo
-/// bed under water, benchmarks/accuracy_cost/reference_bed.hpp, 0.03 s window; relative to the
-/// reference setting of the sweeps, see docs/accuracy-cost.md).
+/// One preset: the knob values and the error bounds documented for them on the reference case (2D
+/// silo bed under water, benchmarks/accuracy_cost/reference_bed.hpp, 0.03 s window, relative to
+/// the reference setting of docs/accuracy-cost.md). Bound = 1.5 x the measured error + the chaos
+/// floor of the window (the same run from a 1 nm perturbed start: 1.3% sand, 0.81% water), rounded
+/// up; the sand errors of all three are at that floor, so they share the largest bound.
 struct AccuracyPreset {
   std::string_view name;
   double time_step_safety;             // dt = safety sqrt(m_min / k_max)
@@ -58,9 +60,9 @@ struct AccuracyPreset {
 inline const std::array<AccuracyPreset, 3>& accuracy_presets() {
   using units::si::seconds;
   static const std::array<AccuracyPreset, 3> presets{{
-      {"fast", 0.5, 1.0, 0.1, 3e-3 * seconds, PorosityMapChoice::exact, 1.5, 1e-4, 0.10, 0.10},
-      {"balanced", 0.2, 1.0, 0.1, 1e-3 * seconds, PorosityMapChoice::exact, 1.5, 1e-8, 0.05, 0.05},
-      {"accurate", 0.1, 1.0, 0.1, 3e-4 * seconds, PorosityMapChoice::exact, 1.0, 1e-10, 0.02, 0.02},
+      {"fast", 0.5, 1.0, 0.1, 3e-3 * seconds, PorosityMapChoice::exact, 1.0, 1e-6, 0.045, 0.052},
+      {"balanced", 0.2, 1.0, 0.1, 1e-3 * seconds, PorosityMapChoice::exact, 1.0, 1e-8, 0.045, 0.013},
+      {"accurate", 0.1, 1.0, 0.1, 3e-4 * seconds, PorosityMapChoice::exact, 1.0, 1e-10, 0.045, 0.013},
   }};
   return presets;
 }
