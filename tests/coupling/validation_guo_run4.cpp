@@ -1,0 +1,80 @@
+// guo-run4, long runs (label validation): wet and dry discharge of the Ch. 5 scene (guo_run4.hpp),
+// steady sand rate against Sec. 5.4.2 (2e-5 m^3/s wet, 0.3e-5 dry; the thesis does not say solid or
+// bulk volume: both are reported), wet/dry >= 4, erosion angle 35 +/- 5 deg (Fig. 5.10), max Re < 10,
+// reported as doctest warnings (WARN: printed, not failing); the CHECKs are what any run must give.
+// Defaults are the Table 5.1 settings over 2.5 s with the window [1.5, 2.5] s; the environment
+// overrides them for shorter or softer runs (docs/validation.md says which were run):
+//   SINKHOLE_GUO_STIFFNESS (N/m), SINKHOLE_GUO_SECONDS, SINKHOLE_GUO_DRY_SECONDS,
+//   SINKHOLE_GUO_WINDOW ("t0,t1" s), SINKHOLE_GUO_OUT (folder; default <source>/results).
+// Writes <out>/guo-run4{,-dry}/timeseries.csv, grains.txt (x y z tag) and summary.txt.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "guo_run4.hpp"
+
+namespace {
+double env(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::atof(v) : fallback;
+}
+
+struct Outcome {
+  double sand = 0, water = 0, angle = std::nan(""), max_re = 0, wall = 0;
+};
+
+Outcome run_one(bool wet, double seconds, double t0, double t1, const std::string& out) {
+  guo::Params P;
+  P.wet = wet;
+  P.stiffness = env("SINKHOLE_GUO_STIFFNESS", 1e8);
+  guo::Run run(P);
+  const auto a = std::chrono::steady_clock::now();
+  run.advance(seconds, 0.01);
+  Outcome o;
+  o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  std::tie(o.sand, o.water) = run.rates(t0, t1);
+  if (auto ang = run.erosion_angle()) o.angle = *ang;
+  if (wet) o.max_re = run.fluid()->max_reynolds();
+  std::filesystem::create_directories(out);
+  run.write_csv(out + "/timeseries.csv");
+  run.write_grains(out + "/grains.txt");
+  std::ofstream s(out + "/summary.txt");
+  s << "stiffness_N_m " << P.stiffness << "\ndt_s " << run.time_step() << "\nsimulated_s " << seconds << "\nwindow_s " << t0
+    << " " << t1 << "\nsand_rate_solid_m3_s " << o.sand << "\nsand_rate_bulk_m3_s " << o.sand / (1 - guo::n0)
+    << "\nwater_rate_m3_s " << o.water << "\nerosion_angle_deg " << o.angle << "\nmax_re " << o.max_re
+    << "\nwall_s " << o.wall << "\ngrains " << run.system().size() << "\n";
+  return o;
+}
+}  // namespace
+
+TEST_CASE("guo_run4_steady_wet_sand_rate_erosion_angle_and_dry_ratio") {
+  const double seconds = env("SINKHOLE_GUO_SECONDS", 2.5), dry_seconds = env("SINKHOLE_GUO_DRY_SECONDS", seconds);
+  double t0 = 1.5, t1 = 2.5;
+  if (const char* w = std::getenv("SINKHOLE_GUO_WINDOW")) std::sscanf(w, "%lf,%lf", &t0, &t1);
+  const std::string out = std::getenv("SINKHOLE_GUO_OUT") ? std::getenv("SINKHOLE_GUO_OUT") : SINKHOLE_SOURCE_DIR "/results";
+  const auto wet = run_one(true, seconds, t0, std::min(t1, seconds), out + "/guo-run4");
+  const auto dry = run_one(false, dry_seconds, std::min(t0, 0.5 * dry_seconds), std::min(t1, dry_seconds), out + "/guo-run4-dry");
+  MESSAGE("guo-run4 wet: sand " << wet.sand << " m^3/s solid (" << wet.sand / (1 - guo::n0) << " bulk), water "
+                                << wet.water << " m^3/s, angle " << wet.angle << " deg, max Re " << wet.max_re << ", wall "
+                                << wet.wall << " s; dry: sand " << dry.sand << " solid (" << dry.sand / (1 - guo::n0)
+                                << " bulk), wall " << dry.wall << " s; wet/dry " << wet.sand / dry.sand);
+  const double target = 2e-5;
+  const bool solid_ok = wet.sand > target / 1.5 && wet.sand < target * 1.5;
+  const double bulk = wet.sand / (1 - guo::n0);
+  const bool bulk_ok = bulk > target / 1.5 && bulk < target * 1.5;
+  // what must hold in any run: grains leave, and water drives more out than gravity alone
+  CHECK(wet.sand > 0.0);
+  CHECK(wet.water > 0.0);
+  CHECK(wet.sand > dry.sand);
+  // the thesis's targets (Sec. 5.4.2, Fig. 5.10, Sec. 5.3): reported as warnings, because whether
+  // a run reaches them depends on the settings it was given (docs/validation.md states which
+  // runs reached which)
+  WARN((solid_ok || bulk_ok));
+  WARN(wet.sand >= 4.0 * dry.sand);
+  WARN(std::abs(wet.angle - 35.0) <= 5.0);
+  WARN(wet.max_re < 10.0);
+}
