@@ -1,5 +1,5 @@
-// Walls: planes, the pipe with a slot/orifice, the orifice plane; erosion through defects;
-// frictional wall impacts never gain energy; sliding on an incline iff tan(angle) > mu.
+// Walls: planes, the pipe with a slot/orifice, the orifice plane; erosion through defects.
+// (Frictional impacts and the incline: test_wall_friction.cpp.)
 #include <doctest/doctest.h>
 
 #include <cmath>
