@@ -26,6 +26,12 @@ inline std::string coupled_case_text(const BedStudy& st) {
   return buf;
 }
 
+/// The sand and water rows of one coupled run against the reference run.
+inline void rate_rows(CsvWriter& q, const std::string& prefix, double knob, const WindowResult& r, const WindowResult& ref) {
+  q.row(prefix + "sand", knob, relative_error(r.sand_rate, ref.sand_rate), ref.sand_rate, r.wall_seconds, r.exchanges);
+  q.row(prefix + "water", knob, relative_error(r.water_rate, ref.water_rate), ref.water_rate, r.wall_seconds, r.exchanges);
+}
+
 /// Coupling interval 1e-4 ... 1e-2 s (exact porosity, cells 2 d_p).
 inline std::filesystem::path sweep_coupling_interval(const KnobOptions& opt, const BedStudy& st) {
   const std::vector<double> iv =
@@ -39,18 +45,12 @@ inline std::filesystem::path sweep_coupling_interval(const KnobOptions& opt, con
                st.case_text(), coupled_case_text(st), st.window_text(),
                "error: |Q - Q_ref| / Q_ref for the sand rate (method sand) and the water rate (method water); reference: interval 1e-4 s",
                "wall_seconds: CPU seconds of the run (single thread); work_units: Darcy exchanges"});
-  q.row("sand", iv.front(), 0.0, ref.sand_rate, ref.wall_seconds, ref.exchanges);
-  q.row("water", iv.front(), 0.0, ref.water_rate, ref.wall_seconds, ref.exchanges);
+  rate_rows(q, "", iv.front(), ref, ref);
   for (std::size_t i = 1; i < iv.size(); ++i) {
     k.coupling_interval = iv[i];
-    const WindowResult r = run_wet(st.start, st.geometry, k, st.window);
-    q.row("sand", iv[i], relative_error(r.sand_rate, ref.sand_rate), ref.sand_rate, r.wall_seconds, r.exchanges);
-    q.row("water", iv[i], relative_error(r.water_rate, ref.water_rate), ref.water_rate, r.wall_seconds, r.exchanges);
+    rate_rows(q, "", iv[i], run_wet(st.start, st.geometry, k, st.window), ref);
   }
-  q.row("chaos_floor_sand", iv.front(), relative_error(floor.sand_rate, ref.sand_rate), ref.sand_rate, floor.wall_seconds,
-        floor.exchanges);
-  q.row("chaos_floor_water", iv.front(), relative_error(floor.water_rate, ref.water_rate), ref.water_rate,
-        floor.wall_seconds, floor.exchanges);
+  rate_rows(q, "chaos_floor_", iv.front(), floor, ref);
   return q.path();
 }
 
@@ -97,13 +97,10 @@ inline std::filesystem::path sweep_darcy_tolerance(const KnobOptions& opt, const
                st.case_text(), coupled_case_text(st), st.window_text(),
                "error: |Q - Q_ref| / Q_ref sand (method sand) and water (method water); reference: tolerance 1e-10",
                "wall_seconds: CPU seconds of the run (single thread); work_units: Darcy exchanges"});
-  q.row("sand", tol.front(), 0.0, ref.sand_rate, ref.wall_seconds, ref.exchanges);
-  q.row("water", tol.front(), 0.0, ref.water_rate, ref.wall_seconds, ref.exchanges);
+  rate_rows(q, "", tol.front(), ref, ref);
   for (std::size_t i = 1; i < tol.size(); ++i) {
     k.darcy_tolerance = tol[i];
-    const WindowResult r = run_wet(st.start, st.geometry, k, st.window);
-    q.row("sand", tol[i], relative_error(r.sand_rate, ref.sand_rate), ref.sand_rate, r.wall_seconds, r.exchanges);
-    q.row("water", tol[i], relative_error(r.water_rate, ref.water_rate), ref.water_rate, r.wall_seconds, r.exchanges);
+    rate_rows(q, "", tol[i], run_wet(st.start, st.geometry, k, st.window), ref);
   }
   return q.path();
 }
