@@ -328,6 +328,16 @@ bool b1_interior_uniform(const Grid<Coord>& g, const Fields<Coord::dim>& f, cons
 }
 }  // namespace detail
 
+/// Buffers of advance_explicit, kept across calls by the owner (Flow) so that a call allocates
+/// nothing: the second head buffer, dt / (n beta_f gamma) per cell, the last clean head, and the
+/// precomputed B.1 rows of the cells outside the fast interior kernel.
+template <int Dim>
+struct ExplicitWorkspace {
+  std::vector<double> next, factor, clean;
+  std::vector<std::size_t> rows_cells;
+  std::vector<detail::B1Row<Dim>> rows;
+};
+
 namespace detail {
 /// First non-finite head, or npos.
 inline std::size_t first_non_finite(const std::vector<double>& phi) {
@@ -353,22 +363,23 @@ template <class Coord>
 
 /// Advances phi (f.head) by `steps` explicit steps of size dt from time t0 with the scheme of
 /// Eq. B.1 (or the conservative variant). Time-dependent head levels follow bc.update_time(t).
-/// `scratch` avoids reallocation across calls. A non-finite head is an Error naming the step,
+/// `work` keeps the buffers across calls (no allocation per call). A non-finite head is an Error naming the step,
 /// the time and the first non-finite cell: the head is scanned every `check_interval` steps
 /// (a copy of the last clean state is kept) and on a failure the steps since that copy are
 /// replayed one by one, so the step reported is the first one whose head is non-finite.
 template <class Coord>
 ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, BoundaryConditions<Coord>& bc, double t0,
                                 double dt, long steps, ExplicitScheme scheme = ExplicitScheme::thesis_b1,
-                                const WaterProperties& w = {}, std::vector<double>* scratch = nullptr) {
+                                const WaterProperties& w = {}, ExplicitWorkspace<Coord::dim>* work = nullptr) {
   constexpr long check_interval = 32;
   constexpr std::size_t npos = static_cast<std::size_t>(-1);
   ExplicitReport rep;
   rep.dt = dt;
   rep.time = t0;
   const std::size_t N = g.size();
-  std::vector<double> local;
-  std::vector<double>& next = scratch ? *scratch : local;
+  ExplicitWorkspace<Coord::dim> local;
+  ExplicitWorkspace<Coord::dim>& ws = work ? *work : local;
+  std::vector<double>& next = ws.next;
   next.resize(N);
   for (std::size_t c = 0; c < N; ++c)
     if (bc.is_fixed(c)) f.head[c] = bc.fixed_value(c);
@@ -377,7 +388,8 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
                                  [](const Patch& p) { return bool(p.level_of_time); });
   const char* which = scheme == ExplicitScheme::thesis_b1 ? "Eq. B.1" : "conservative";
   // The state after the last clean scan and the replay on a failure (see above).
-  std::vector<double> clean = f.head;
+  std::vector<double>& clean = ws.clean;
+  clean = f.head;
   long clean_steps = 0;
   double clean_time = rep.time;
   auto run = [&](auto&& one_step) {
@@ -409,7 +421,8 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
     // the fast direct kernel covers the interior of uniform Cartesian grids; every other cell
     // (all cells otherwise) uses its precomputed affine form
     const double inv_bg = 1.0 / (w.compressibility * w.unit_weight);
-    std::vector<double> factor(N);
+    std::vector<double>& factor = ws.factor;
+    factor.resize(N);
     bool has_source = false;
     for (std::size_t c = 0; c < N; ++c) {
       factor[c] = bc.is_fixed(c) ? 0.0 : dt * inv_bg / f.porosity[c];
@@ -417,17 +430,17 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
     }
     const bool fast = detail::b1_interior_uniform(g, f, factor, has_source, f.head, next);  // also step 0's interior
     bool interior_ready = fast;
-    std::vector<std::size_t> rows_cells;
+    std::vector<std::size_t>& rows_cells = ws.rows_cells;
+    rows_cells.clear();
+    std::array<int, Coord::dim> idx{};  // the cell's indices, advanced like an odometer (no division)
     for (std::size_t c = 0; c < N; ++c) {
-      if (bc.is_fixed(c)) continue;
       bool edge = !fast;
-      for (int a = 0; a < Coord::dim && !edge; ++a) {
-        const int i = g.index_along(c, a);
-        edge = i == 0 || i + 1 == g.cells(a);
-      }
-      if (edge) rows_cells.push_back(c);
+      for (int a = 0; a < Coord::dim && !edge; ++a) edge = idx[a] == 0 || idx[a] + 1 == g.cells(a);
+      if (edge && !bc.is_fixed(c)) rows_cells.push_back(c);
+      for (int a = 0; a < Coord::dim && ++idx[a] == g.cells(a); ++a) idx[a] = 0;
     }
-    std::vector<detail::B1Row<Coord::dim>> rows(rows_cells.size());
+    std::vector<detail::B1Row<Coord::dim>>& rows = ws.rows;
+    rows.resize(rows_cells.size());
     bool rows_ready = false;
     run([&](long) {
       bc.update_time(rep.time);

@@ -119,7 +119,7 @@ public:
   double explicit_step_limit() const { return explicit_stable_step(*grid_, fields_, bc_, water_); }
   /// `steps` explicit steps of Eq. B.1 (or the conservative variant); refuses dt above the limit.
   ExplicitReport step_explicit(double dt, long steps = 1, ExplicitScheme scheme = ExplicitScheme::thesis_b1) {
-    auto rep = advance_explicit(*grid_, fields_, bc_, time_, dt, steps, scheme, water_, &scratch_);
+    auto rep = advance_explicit(*grid_, fields_, bc_, time_, dt, steps, scheme, water_, &explicit_work_);
     time_ = rep.time;
     return rep;
   }
@@ -214,7 +214,8 @@ private:
   WaterProperties water_;
   double time_ = 0.0;
   StencilSystem<dim> sys_;
-  std::vector<double> storage_, old_head_, scratch_;
+  std::vector<double> storage_, old_head_;
+  ExplicitWorkspace<dim> explicit_work_;
   SolveReport last_;
   PorosityUpdate last_clamp_;
   std::size_t total_clamped_ = 0;
