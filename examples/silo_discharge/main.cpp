@@ -70,7 +70,7 @@ int run(const Options& o) {
   s.width = o.width;
   s.height = o.height;
   s.seed = o.seed;
-  if (Dim == 2) s.window_fraction = 0.35;
+  s.window_fraction = 0.35;  // the fill stays above ~D until the window closes (docs/silo.md)
   std::vector<double> openings = o.openings;
   if (openings.empty()) openings = {Dim == 3 ? 7.0 : 12.0};
   for (double D : openings) {
@@ -164,15 +164,26 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
+  const CLI::Validator positive(
+      [](std::string& text) {
+        try {
+          std::size_t used = 0;
+          const double x = std::stod(text, &used);
+          if (used == text.size() && std::isfinite(x) && x > 0.0) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "must be a positive number, got '" + text + "'";
+      },
+      "POSITIVE");
   CLI::App app{"silo_discharge: dry discharge of a flat-bottom silo through a floor slot (2D) or a circular "
                "orifice (3D), steady rate and Beverloo fit"};
   app.add_option("--dim", o.dim, "2 (disks, slot) or 3 (spheres, orifice)")->check(CLI::IsMember({2, 3}));
   app.add_option("--opening", o.openings, "opening width D / d (one or more; default 7 in 3D, 12 in 2D)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive);
   app.add_option("--out", o.out, "output directory (default results/silo-2d or results/silo-3d)");
-  app.add_option("--duration", o.duration, "seconds of discharge per opening (default 0.4)")->check(CLI::PositiveNumber);
-  app.add_option("--width", o.width, "silo width / d (default 20)")->check(CLI::PositiveNumber);
-  app.add_option("--height", o.height, "fill height / d (default 14)")->check(CLI::PositiveNumber);
+  app.add_option("--duration", o.duration, "seconds of discharge per opening (default 0.4)")->check(positive);
+  app.add_option("--width", o.width, "silo width / d (default 20)")->check(positive);
+  app.add_option("--height", o.height, "fill height / d (default 14)")->check(positive);
   app.add_option("--seed", o.seed, "packing seed (default 1)");
   app.add_option("--snapshots", o.snapshots, "VTK snapshots per opening (default 5; 0 = none)")->check(CLI::NonNegativeNumber);
   try {
