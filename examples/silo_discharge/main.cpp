@@ -103,7 +103,10 @@ int run(const Options& o) {
       }
     });
     std::cout << "  D/d = " << D << ": " << r.discharged_grains << " grains out in " << r.end_time << " s, "
-              << (!r.clogged && !r.steady ? "intermittent, " : "") << (r.clogged ? "clogged (no grain for " + std::to_string(s.clog_time) + " s)"
+              << (!r.clogged && r.window_hi <= r.window_lo ? "no averaging window (the silo emptied too soon: make it larger), "
+                  : !r.clogged && !r.steady                ? "intermittent, "
+                                                           : "")
+              << (r.clogged ? "clogged (no grain for " + std::to_string(s.clog_time) + " s)"
                             : "steady rate " + std::to_string(r.rate) + " kg/s over [" + std::to_string(r.window_lo) +
                                   ", " + std::to_string(r.window_hi) + "] s")
               << '\n';
