@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
       text = b->text;
       source = "builtin:" + name + ".toml";
     }
-    cfg = scene::parse_config(text, source, scene::scene_schema());
+    cfg = scene::load_scene_config(text, source);
     if (!until.empty()) {
       opt.until = parse_time(until, "--until");
       require(opt.until > 0.0, "--until: the duration must be > 0");

@@ -51,7 +51,7 @@ Config config(const std::string& text, const std::string& effects = "") {
     const auto b = t.find('\n', a);
     t.replace(a, b - a, "effects = " + effects);
   }
-  return scene::parse_config(t, "test.toml", scene::scene_schema());
+  return scene::load_scene_config(t, "test.toml");
 }
 
 }  // namespace
@@ -139,7 +139,7 @@ TEST_CASE("docs_scenes_md_lists_the_current_schema") {
 
 TEST_CASE("a_run_stopped_after_a_checkpoint_and_resumed_matches_the_uninterrupted_run") {
   const std::string text = run_text();
-  const Config c = scene::parse_config(text, "run.toml", scene::scene_schema());
+  const Config c = scene::load_scene_config(text, "run.toml");
   scene::RunOptions o;
   o.progress = false;
   o.out = fresh_dir("whole");
@@ -176,4 +176,16 @@ TEST_CASE("a_run_stopped_after_a_checkpoint_and_resumed_matches_the_uninterrupte
                                       "grains", "simulated_seconds", "wall_seconds", "particle_steps_per_s", "events",
                                       "per_unit_width"});
   CHECK(whole.water_rate > 0.0);  // water drains through the slot
+}
+
+TEST_CASE("the_accuracy_preset_sets_the_defaults_and_explicit_keys_win") {
+  std::string t = small_scene;
+  t.insert(t.find("dimension = 2"), "accuracy = \"fast\"\n");
+  t += "[darcy]\ninterval = \"0.01 s\"\n";
+  const Config c = config(t);
+  const auto& fast = scene::accuracy_preset("fast");
+  CHECK(c.number("contact.time_step_safety") == doctest::Approx(fast.time_step_safety));
+  CHECK(c.si("darcy.cell_size") == doctest::Approx(fast.cell_size_diameters * 2e-3));
+  CHECK_FALSE(c.given("darcy.cell_size"));
+  CHECK(c.si("darcy.interval") == doctest::Approx(0.01));  // the file's own value
 }

@@ -182,6 +182,10 @@ struct DarcyFlow {
       s.law = darcy::PorosityLaw{c.si("water.conductivity"), n0};
       s.law.validate();
       for (int a = 0; a < up; ++a) s.porosity.periodic[a] = g.periodic;
+      const std::string map = c.text("darcy.porosity_map");
+      s.porosity.method = map == "subsampled" ? coupling::PorosityMethod::subsampled
+                          : map == "measurement-sphere" ? coupling::PorosityMethod::measurement_sphere
+                                                        : coupling::PorosityMethod::exact;
       s.buoyancy = ctx.buoyancy;
       s.solver.solver = Solver::solver;
       s.solver.tolerance = c.number("darcy.tolerance");

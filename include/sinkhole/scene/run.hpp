@@ -343,7 +343,7 @@ private:
     in.read(next_sync_, "the output schedule");
     in.read(next_ck_, "the output schedule");
     // the scene as saved, with this invocation's --until and --threads
-    Config saved = parse_config(text_, source, scene_schema());
+    Config saved = load_scene_config(text_, source);
     saved.set_si("run.duration", opt_.until >= 0.0 ? opt_.until : duration);
     saved.set_si("run.threads", static_cast<double>(cfg_.integer("run.threads")));
     cfg_ = saved;

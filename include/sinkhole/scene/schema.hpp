@@ -14,6 +14,7 @@
 #include <string>
 
 #include "../core/unit_string.hpp"
+#include "accuracy.hpp"
 #include "config.hpp"
 
 namespace sinkhole::scene {
@@ -44,6 +45,8 @@ inline Schema scene_schema() {
   s.push_back(text_any("name", "", "scene name: the output folder results/<name>/"));
   s.push_back(text_any("description", "-", "one line shown in the run's summary"));
   s.push_back(integer_key("dimension", "", "2 (disks in a slab one diameter thick) or 3 (spheres)", 2, 3));
+  s.push_back(text_key("accuracy", "balanced", {"fast", "balanced", "accurate"},
+                       "solver-knob preset (scene/accuracy.hpp): the defaults of the keys marked 'preset'"));
   s.push_back(list_key("effects", "gravity,walls", effect_names(),
                        "effects instantiated at compile time; sinkhole-run offers 2D and 3D [gravity, walls], "
                        "3D [gravity, walls, darcy, buoyancy], 3D [... , supply], 2D [... , supply, water-level]"));
@@ -65,8 +68,8 @@ inline Schema scene_schema() {
   s.push_back(quantity_key("contact.shear_stiffness", dims::stiffness, "1e8 N/m", "linear tangential stiffness ks", 0, inf, false));
   s.push_back(number_key("contact.friction", "0.5", "Coulomb friction coefficient (grains and walls)", 0, 10));
   s.push_back(number_key("contact.local_damping", "0.1", "PFC local damping alpha (Table 5.1)", 0, 1, true, false));
-  s.push_back(number_key("contact.time_step_safety", "0.2", "dt = safety sqrt(m_min / k_max)", 0, 1, false, true));
-  s.push_back(quantity_key("contact.skin", dims::length, "0 m", "Verlet skin; 0 = 0.1 d", 0, inf));
+  s.push_back(number_key("contact.time_step_safety", "0.2", "dt = safety sqrt(m_min / k_max) (preset)", 0, 1, false, true));
+  s.push_back(quantity_key("contact.skin", dims::length, "0 m", "Verlet skin; 0 = 0.1 d (preset)", 0, inf));
   // ---- defect ----
   s.push_back(text_key("defect.kind", "none", {"none", "floor", "side"},
                        "where the hole is: none, the floor (centred), or the side wall x = 0 (lateral orifice)"));
@@ -82,9 +85,11 @@ inline Schema scene_schema() {
   s.push_back(quantity_key("water.inlet_head_rate", dims::velocity, "0 m/s", "rise of the inlet head per second"));
   s.push_back(quantity_key("water.inlet_size", dims::length, "0 m", "inlet width (2D) or side (3D) centred in the floor; 0 = the whole floor", 0, inf));
   // ---- darcy ----
-  s.push_back(quantity_key("darcy.cell_size", dims::length, "0 m", "grid cell size; 0 = min(2 d, defect / 3)", 0, inf));
-  s.push_back(quantity_key("darcy.interval", dims::time, "0.01 s", "coupling interval (Appendix B)", 0, inf, false));
-  s.push_back(number_key("darcy.tolerance", "1e-10", "relative residual of the steady solve", 0, 1e-2, false));
+  s.push_back(quantity_key("darcy.cell_size", dims::length, "0 m", "grid cell size; 0 = min(2 d, defect / 3) (preset)", 0, inf));
+  s.push_back(quantity_key("darcy.interval", dims::time, "0.01 s", "coupling interval (Appendix B: 0.01 s) (preset)", 0, inf, false));
+  s.push_back(text_key("darcy.porosity_map", "exact", {"exact", "subsampled", "measurement-sphere"},
+                       "porosity map grains -> cells: exact overlap, sub-sampled, or the measurement sphere of Appendix B (preset)"));
+  s.push_back(number_key("darcy.tolerance", "1e-10", "relative residual of the steady solve (preset)", 0, 1e-2, false));
   // ---- supply ----
   s.push_back(quantity_key("supply.thickness", dims::length, "0 m", "insertion box above the sand surface; 0 = 4 d", 0, inf));
   // ---- run ----
@@ -100,6 +105,18 @@ inline Schema scene_schema() {
   s.push_back(number_key("output.checkpoint_minutes", "5", "also write one at the next sync point after this many wall minutes", 0, inf, false));
   s.push_back(quantity_key("output.sync_every", dims::time, "0.02 s", "sync points (state re-seated from its saved form; see docs/scenes.md)", 0, inf, false));
   return s;
+}
+
+/// Reads a scene file: the schema's checks, with the defaults of the preset keys taken from the
+/// `accuracy` preset (scene/accuracy.hpp; lengths in grain diameters); keys the file sets win.
+inline Config load_scene_config(std::string_view text, const std::string& source) {
+  const Config first = parse_config(text, source, scene_schema());
+  const auto& preset = accuracy_preset(first.text("accuracy"));
+  Schema schema = scene_schema();
+  for (const auto& [key, value] : preset_keys(preset, first.si("bed.diameter") * units::si::meter))
+    for (auto& spec : schema)
+      if (spec.key == key) spec.default_text = value;
+  return parse_config(text, source, schema);
 }
 
 }  // namespace sinkhole::scene
