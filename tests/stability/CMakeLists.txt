@@ -19,7 +19,4 @@ if(TARGET sinkhole-run)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:sinkhole-run>
                    ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_scene.toml)
   set_tests_properties(stability_kill_resume PROPERTIES LABELS "stability;no_asan" TIMEOUT 600)
-  # Not yet run against sinkhole-run's --resume (written before sinkhole-run landed): disabled
-  # until checked once (docs/reliability.md).
-  set_tests_properties(stability_kill_resume PROPERTIES DISABLED TRUE)
 endif()
