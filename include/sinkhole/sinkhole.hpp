@@ -11,4 +11,4 @@
 #include "dem.hpp"
 #include "dem/packing.hpp"
 #include "io.hpp"
-#include "scene/config.hpp"
+#include "scene.hpp"
