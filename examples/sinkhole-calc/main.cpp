@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "command.hpp"
@@ -29,6 +30,21 @@ int main(int argc, char** argv) {
   for (const auto& reg : regs) {
     commands.push_back(std::make_unique<Subcommand>(app.add_subcommand(reg.name, reg.description)));
     reg.setup(*commands.back());
+  }
+
+  // The global options take no value, so the first word that is not an option names the
+  // subcommand; an unknown one is reported by name (CLI11 would only say one is required).
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    const bool known = std::any_of(regs.begin(), regs.end(), [&](const auto& r) { return r.name == word; });
+    if (!known) {
+      std::string names;
+      for (const auto& r : regs) names += (names.empty() ? "" : ", ") + r.name;
+      std::cerr << "sinkhole-calc: unknown subcommand '" << word << "' (known: " << names << ")\n";
+      return 2;
+    }
+    break;
   }
 
   try {

@@ -10,8 +10,7 @@ endfunction()
 
 # --- the command line itself
 calc_bad(no_subcommand MESSAGE "subcommand is required" ARGS)
-calc_bad(unknown_subcommand MESSAGE "frobnicate"
-         KNOWN_BUG "examples/sinkhole-calc/main.cpp: require_subcommand(1) fires before the extras check, so the message is 'A subcommand is required' without the unknown name"
+calc_bad(unknown_subcommand MESSAGE "unknown subcommand 'frobnicate'"
          ARGS frobnicate --dp "1 mm")
 calc_bad(unknown_flag MESSAGE "--bogus" ARGS permeability --dp "1 mm" --porosity 0.4 --bogus 1)
 calc_bad(missing_porosity MESSAGE "--porosity is required" ARGS permeability --dp "1 mm")
