@@ -18,6 +18,8 @@
 #include <cmath>
 #include <random>
 #include <sinkhole/darcy.hpp>
+
+#include "darcy_media.hpp"
 #include <vector>
 
 using namespace sinkhole;
@@ -63,23 +65,7 @@ void BM_Triad(benchmark::State& state) {
 }
 BENCHMARK(BM_Triad)->Arg(48)->Arg(768)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// A porosity field n in [0.35, 0.45] (smooth random modes) and k from the porosity law.
-template <class Coord>
-void random_porous_medium(Flow<Coord>& flow, double k0 = 0.025) {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  double ph[6];
-  for (double& p : ph) p = 6.283 * u(rng);
-  std::vector<double> n(flow.size());
-  for (std::size_t c = 0; c < flow.size(); ++c) {
-    const auto x = flow.grid().cell_centre_cartesian(c);
-    double s = 0;
-    for (int a = 0; a < Coord::space_dim; ++a) s += std::sin(40.0 * x[a] + ph[a]) * std::sin(13.0 * x[a] + ph[a + 3]);
-    n[c] = 0.4 + 0.05 * s / Coord::space_dim;
-  }
-  flow.set_porosity(n);
-  flow.conductivity_from_porosity(PorosityLaw{k0, 0.4, 0.2, 0.9});
-}
+using bench::random_porous_medium;
 
 template <int Dim>
 Grid<Cartesian<Dim>> box(int n, double size) {

@@ -31,6 +31,7 @@
 
 #include <sinkhole/darcy.hpp>
 
+#include "../darcy_media.hpp"
 #include "analytical_knobs.hpp"
 
 namespace sinkhole::accuracy_cost {
@@ -286,24 +287,6 @@ inline std::filesystem::path sweep_grid_defect(const KnobOptions& opt) {
 
 // ---- knob: explicit vs implicit for one coupling interval ----
 
-/// A porosity field n in [0.35, 0.45] (smooth modes) and k = k0 f(e)/f(e0) (Sec. 5.2.3).
-template <int Dim>
-void porous_medium(Flow<Cartesian<Dim>>& flow, double k0) {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  double ph[6];
-  for (double& p : ph) p = 6.283 * u(rng);
-  std::vector<double> n(flow.size());
-  for (std::size_t c = 0; c < flow.size(); ++c) {
-    const auto x = flow.grid().cell_centre_cartesian(c);
-    double s = 0;
-    for (int a = 0; a < Dim; ++a) s += std::sin(40.0 * x[a] + ph[a]) * std::sin(13.0 * x[a] + ph[a + 3]);
-    n[c] = 0.4 + 0.05 * s / Dim;
-  }
-  flow.set_porosity(n);
-  flow.conductivity_from_porosity(darcy::PorosityLaw{k0, 0.4, 0.2, 0.9});
-}
-
 /// Guo Run 4-like box of side `size`: water head 20 mm above the top, a square orifice (phi =
 /// elevation) on the x = 0 wall near the bottom, other walls impermeable.
 template <int Dim>
@@ -312,7 +295,7 @@ Flow<Cartesian<Dim>> orifice_box(int n, double size, double k0) {
   std::array<int, Dim> cells{};
   for (int a = 0; a < Dim; ++a) hi[a] = size, cells[a] = n;
   Flow<Cartesian<Dim>> flow(Grid<Cartesian<Dim>>::uniform({}, lo, hi, cells));
-  porous_medium(flow, k0);
+  bench::random_porous_medium(flow, k0);
   flow.boundary().add_head("water", {Dim - 1, true}, size + 0.02);
   flow.boundary().add_defect("orifice", {0, false}, [size](const Vec<Dim>& x) {
     bool in = std::abs(x[Dim - 1] - 0.2 * size) < 0.1 * size;
