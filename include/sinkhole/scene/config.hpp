@@ -13,7 +13,9 @@
 //   "guo.toml: missing key 'grains.diameter' (a length, e.g. \"1.5 mm\")"
 #include <toml.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -310,12 +312,43 @@ inline void walk(const toml::value& table, const std::string& prefix, const std:
   }
 }
 
+/// Byte offset of the first invalid UTF-8 sequence in `s` (overlong forms, surrogates and code
+/// points above U+10FFFF count as invalid), or npos when `s` is valid UTF-8.
+inline std::size_t invalid_utf8_at(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || i + len > s.size()) return i;
+    std::uint32_t cp = len == 1 ? c : len == 2 ? (c & 0x1Fu) : len == 3 ? (c & 0x0Fu) : (c & 0x07u);
+    for (std::size_t j = 1; j < len; ++j) {
+      const auto cc = static_cast<unsigned char>(s[i + j]);
+      if ((cc >> 6) != 0x2) return i;
+      cp = (cp << 6) | (cc & 0x3Fu);
+    }
+    const std::uint32_t least[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < least[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+    i += len;
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace detail
 
 /// Parses TOML text (named `source` in messages) against the schema; fills defaults.
 inline Config parse_config(std::string_view toml_text, const std::string& source, const Schema& schema) {
   std::map<std::string, const KeySpec*> specs;
   for (const auto& s : schema) specs[s.key] = &s;
+  // TOML text is UTF-8. Checked here, before toml11: Debian's toml11 3.7.1 reports invalid UTF-8
+  // inside a literal string by rewinding with an iterator into another buffer (a heap overflow
+  // found by tests/fuzz/fuzz_scene_config).
+  if (const auto bad = detail::invalid_utf8_at(toml_text); bad != std::string_view::npos) {
+    const auto head = toml_text.substr(0, bad);
+    const auto line = 1 + std::count(head.begin(), head.end(), '\n');
+    const auto col = bad - (head.rfind('\n') == std::string_view::npos ? 0 : head.rfind('\n') + 1) + 1;
+    throw Error(source + ":" + std::to_string(line) + ": not valid TOML: invalid UTF-8 byte at column " +
+                std::to_string(col));
+  }
   toml::value root;
   try {
     std::istringstream is{std::string(toml_text)};
