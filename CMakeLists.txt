@@ -7,6 +7,9 @@ option(SINKHOLE_BUILD_TESTS "Build the doctest suites" ${SINKHOLE_TOP_LEVEL})
 option(SINKHOLE_BUILD_EXAMPLES "Build sinkhole-calc, sinkhole-run and the example scenes" ${SINKHOLE_TOP_LEVEL})
 option(SINKHOLE_BUILD_BENCHMARKS "Build the Google Benchmark executables" ${SINKHOLE_TOP_LEVEL})
 option(SINKHOLE_WERROR "Treat warnings as errors (CI)" OFF)
+# A header-only library recompiles its templates in every translation unit; merging each test and
+# example target's sources into batches (CMake unity builds) halves the build (docs/architecture.md).
+option(SINKHOLE_UNITY_BUILD "Compile each test/example/benchmark target's sources in merged batches" ON)
 option(SINKHOLE_NATIVE "Compile examples/benchmarks with -march=native (local runs only; never exported)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -52,6 +55,8 @@ install(FILES ${PROJECT_BINARY_DIR}/sinkholeConfig.cmake
 if(SINKHOLE_BUILD_TESTS)
   enable_testing()
 endif()
+set(CMAKE_UNITY_BUILD ${SINKHOLE_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 if(SINKHOLE_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -4,7 +4,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_arch(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto* dp = &cmd.quantity<u::length>("--dp", "grain diameter d_p", "length", "", "> 0");
@@ -43,4 +43,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }  // namespace
 SINKHOLE_CALC_COMMAND(arch, "arch",
                       "free-fall arch above a 2D slot and the dry discharge per unit width (Eqs. 6.12-6.25, E16-E19)",
-                      setup);
+                      setup_arch);

@@ -8,7 +8,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_beverloo(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto dim = std::make_shared<int>(3);
@@ -46,4 +46,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }
 }  // namespace
 SINKHOLE_CALC_COMMAND(beverloo, "beverloo",
-                      "Beverloo dry discharge through a 2D slot (per unit width) or a 3D orifice (Eq. 2.17 = 5.8)", setup);
+                      "Beverloo dry discharge through a 2D slot (per unit width) or a 3D orifice (Eq. 2.17 = 5.8)", setup_beverloo);

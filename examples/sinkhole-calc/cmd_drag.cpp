@@ -4,7 +4,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_drag(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace drag = sinkhole::analytical::drag;
   auto closure = std::make_shared<std::string>();
@@ -34,4 +34,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
   };
 }
 }  // namespace
-SINKHOLE_CALC_COMMAND(drag, "drag", "drag force on one grain for a closure (interstitial relative velocity)", setup);
+SINKHOLE_CALC_COMMAND(drag, "drag", "drag force on one grain for a closure (interstitial relative velocity)", setup_drag);

@@ -9,7 +9,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_inflow_2d(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto* k = &cmd.quantity<u::hydraulic_conductivity>("--k", "permeability k", "velocity", "", "> 0");
@@ -41,4 +41,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }
 }  // namespace
 SINKHOLE_CALC_COMMAND(inflow_2d, "inflow-2d",
-                      "water inflow per unit length into a crown slot (Eq. 2.1 / 3.3; heights from the pipe centre)", setup);
+                      "water inflow per unit length into a crown slot (Eq. 2.1 / 3.3; heights from the pipe centre)", setup_inflow_2d);

@@ -9,7 +9,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_inflow_3d(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto* k = &cmd.quantity<u::hydraulic_conductivity>("--k", "permeability k", "velocity", "", "> 0");
@@ -38,4 +38,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 SINKHOLE_CALC_COMMAND(inflow_3d, "inflow-3d",
                       "water inflow into a crown orifice (Eq. 4.5-4.6 as printed; sand height from the pipe centre, "
                       "water layer above the sand)",
-                      setup);
+                      setup_inflow_3d);

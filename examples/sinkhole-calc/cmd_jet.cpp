@@ -4,7 +4,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_jet(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto* dp = &cmd.quantity<u::length>("--dp", "grain diameter d_p", "length", "", "> 0");
@@ -54,4 +54,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }  // namespace
 SINKHOLE_CALC_COMMAND(jet, "jet",
                       "critical upward-jet velocity that fluidises a sand bed, Re_c and densimetric Froude (Ch. 8, E23-E26)",
-                      setup);
+                      setup_jet);

@@ -6,7 +6,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_permeability(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   auto* dp = &cmd.quantity<u::length>("--dp", "mean grain diameter d_p", "length", "", "> 0");
   double* n = &cmd.number("--porosity", "porosity n", std::nullopt, "(0, 1)");
@@ -23,4 +23,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }
 }  // namespace
 SINKHOLE_CALC_COMMAND(permeability, "permeability",
-                      "Kozeny-Carman permeability k of a sand (Eq. 3.4 = 7.14; gamma_w defaults to rho_f g)", setup);
+                      "Kozeny-Carman permeability k of a sand (Eq. 3.4 = 7.14; gamma_w defaults to rho_f g)", setup_permeability);

@@ -7,7 +7,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_ratio(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto* D = &cmd.quantity<u::length>("--defect", "defect size D (slot width or orifice size)", "length", "",
@@ -31,4 +31,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }
 }  // namespace
 SINKHOLE_CALC_COMMAND(ratio, "ratio",
-                      "sand-to-water flow ratio q_s/q_w = 0.18 ln(D/d_p) (Eq. 3.1) and jamming below D/d_p = 3.1", setup);
+                      "sand-to-water flow ratio q_s/q_w = 0.18 ln(D/d_p) (Eq. 3.1) and jamming below D/d_p = 3.1", setup_ratio);

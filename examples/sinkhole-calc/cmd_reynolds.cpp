@@ -6,7 +6,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_reynolds(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto* v = &cmd.quantity<u::velocity>("--velocity", "pore water velocity |u_f|", "velocity", "", "any");
@@ -24,4 +24,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }
 }  // namespace
 SINKHOLE_CALC_COMMAND(reynolds, "reynolds",
-                      "pore length L_pore and pore Reynolds number (Sec. 5.3); Darcy is valid for Re < 10", setup);
+                      "pore length L_pore and pore Reynolds number (Sec. 5.3); Darcy is valid for Re < 10", setup_reynolds);

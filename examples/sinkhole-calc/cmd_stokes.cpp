@@ -5,7 +5,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_stokes(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto* dp = &cmd.quantity<u::length>("--dp", "grain diameter d_p", "length", "", "> 0");
@@ -49,4 +49,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }  // namespace
 SINKHOLE_CALC_COMMAND(stokes, "stokes",
                       "Stokes-law sand and water discharge per unit width of a 2D opening (Eqs. 7.1-7.16, E20-E21)",
-                      setup);
+                      setup_stokes);

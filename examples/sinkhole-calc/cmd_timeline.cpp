@@ -64,7 +64,7 @@ void print_series(const std::vector<Row>& rows, int dim) {
   std::printf("  (heights from the pipe centre; %zu steps)\n", n > 0 ? n - 1 : 0);
 }
 
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_timeline(sinkhole::calc::Subcommand& cmd) {
   auto dim = std::make_shared<int>(3);
   cmd.app().add_option("--dim", *dim, "2 (slot, Ch. 3) or 3 (orifice, Ch. 4)")->required()->check(CLI::IsMember({2, 3}));
   auto* dp = &cmd.quantity<u::length>("--dp", "mean grain diameter d_p", "length", "", "> 0");
@@ -159,4 +159,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 SINKHOLE_CALC_COMMAND(timeline, "timeline",
                       "erosion-void growth and water drawdown until the void reaches the defect or the water drains "
                       "(Ch. 3 Eq. 3.5-3.10 in 2D, Ch. 4 Eq. 4.7-4.12 in 3D)",
-                      setup);
+                      setup_timeline);

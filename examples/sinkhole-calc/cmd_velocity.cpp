@@ -4,7 +4,7 @@
 #include "command.hpp"
 
 namespace {
-void setup(sinkhole::calc::Subcommand& cmd) {
+void setup_velocity(sinkhole::calc::Subcommand& cmd) {
   namespace u = sinkhole::units;
   namespace a = sinkhole::analytical;
   auto geometry = std::make_shared<std::string>("plane");
@@ -42,4 +42,4 @@ void setup(sinkhole::calc::Subcommand& cmd) {
 }
 }  // namespace
 SINKHOLE_CALC_COMMAND(velocity, "velocity",
-                      "Nedderman-Tuzun kinematic sand velocity above a slot or orifice (Eq. 4.4, E9)", setup);
+                      "Nedderman-Tuzun kinematic sand velocity above a slot or orifice (Eq. 4.4, E9)", setup_velocity);

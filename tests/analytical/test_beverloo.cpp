@@ -2,15 +2,17 @@
 
 #include <sinkhole/analytical/beverloo.hpp>
 
+#include "helpers.hpp"
+
 #include <cmath>
 #include <string>
 
 using namespace sinkhole;
 using namespace sinkhole::analytical;
 namespace u = sinkhole::units;
+using namespace analytical_test;
 
 namespace {
-u::length mm(double v) { return u::length::from_value(v * 1e-3); }
 const auto quartz = u::density::from_value(2650.0);
 }  // namespace
 

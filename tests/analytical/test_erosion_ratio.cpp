@@ -2,16 +2,15 @@
 
 #include <sinkhole/analytical/erosion_ratio.hpp>
 
+#include "helpers.hpp"
+
 #include <cmath>
 #include <string>
 
 using namespace sinkhole;
 using namespace sinkhole::analytical;
 namespace u = sinkhole::units;
-
-namespace {
-u::length mm(double v) { return u::length::from_value(v * 1e-3); }
-}
+using namespace analytical_test;
 
 TEST_CASE("erosion_ratio_is_0_18_ln_of_defect_to_grain_over_the_fit_range") {
   for (double x : {3.1, 5.9, 9.3, 17.9, 53.6}) {

@@ -3,16 +3,18 @@
 #include <sinkhole/analytical/erosion_void.hpp>
 #include <sinkhole/analytical/permeability.hpp>
 
+#include "helpers.hpp"
+
 #include <cmath>
 #include <string>
 
 using namespace sinkhole;
 using namespace sinkhole::analytical;
 namespace u = sinkhole::units;
+using namespace analytical_test;
 
 namespace {
 constexpr double pi = 3.14159265358979323846;
-u::length mm(double v) { return u::length::from_value(v * 1e-3); }
 const auto repose = u::angle::from_value(36.0 * pi / 180.0);
 
 // Run 3D-2T (Table 4.1): medium sand, 9 mm orifice on the crown, sand 150 mm, water layer

@@ -3,20 +3,18 @@
 #include <sinkhole/analytical/inflow.hpp>
 #include <sinkhole/analytical/permeability.hpp>
 
+#include "helpers.hpp"
+
 #include <cmath>
 #include <string>
 
 using namespace sinkhole;
 using namespace sinkhole::analytical;
 namespace u = sinkhole::units;
+using namespace analytical_test;
 
 namespace {
-u::length mm(double v) { return u::length::from_value(v * 1e-3); }
 const auto k_medium = u::hydraulic_conductivity::from_value(9.1e-3);  // Eq. 3.4, medium sand
-std::string error_of(auto f) {
-  try { f(); } catch (const Error& e) { return e.what(); }
-  return "no error";
-}
 }  // namespace
 
 TEST_CASE("eq_2_1_tends_to_eq_3_3_in_the_small_opening_limit") {

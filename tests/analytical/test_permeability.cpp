@@ -2,19 +2,14 @@
 
 #include <sinkhole/analytical/permeability.hpp>
 
+#include "helpers.hpp"
+
 #include <string>
 
 using namespace sinkhole;
 using namespace sinkhole::analytical;
 namespace u = sinkhole::units;
-
-namespace {
-u::length mm(double v) { return u::length::from_value(v * 1e-3); }
-std::string error_of(auto f) {
-  try { f(); } catch (const Error& e) { return e.what(); }
-  return "no error";
-}
-}  // namespace
+using namespace analytical_test;
 
 TEST_CASE("kozeny_carman_matches_eq_3_4_values_within_5_percent") {
   // Eq. 3.4: 2.2e-2 (coarse, 1.52 mm), 9.1e-3 (medium, 0.96 mm), 2.8e-4 m/s (fine, 0.17 mm) at

@@ -8,17 +8,15 @@
 #include <string>
 
 #include "sinkhole/dem.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
 using namespace sinkhole::dem;
+using namespace dem_test;
 
 namespace {
-constexpr double r = 0.75e-3;
-
-SystemSettings undamped() {
-  SystemSettings s;
-  s.threads = 1;
-  s.local_damping = 0.0;
+SystemSettings undamped_tracked() {
+  SystemSettings s = undamped();
   s.track_energy = true;
   return s;
 }
@@ -46,7 +44,7 @@ double pair_error(double dt) {
   const int phases = 16;
   double sum = 0.0;
   for (int t = 0; t < phases; ++t) {
-    System<Dim> sys(frictionless<Dim>(), frictionless<Dim>(), Domain<Dim>{}, undamped());
+    System<Dim> sys(frictionless<Dim>(), frictionless<Dim>(), Domain<Dim>{}, undamped_tracked());
     Vec<Dim> x = Vec<Dim>::Zero(), v = Vec<Dim>::Zero();
     x[0] = 2 * r + 0.5 * dt * (3.0 + (t + 0.5) / phases);  // v = 0.5 m/s: contact after 3-4 steps
     v[0] = -0.5;
@@ -75,7 +73,7 @@ double pack_error(double dt) {
     std::array<bool, Dim> per{};
     per.fill(true);
     System<Dim> sys(frictionless<Dim>(), frictionless<Dim>(),
-                    Domain<Dim>::box(Vec<Dim>::Zero(), Vec<Dim>::Constant(side * spacing), per), undamped());
+                    Domain<Dim>::box(Vec<Dim>::Zero(), Vec<Dim>::Constant(side * spacing), per), undamped_tracked());
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::array<int, Dim> c{};

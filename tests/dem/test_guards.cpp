@@ -11,12 +11,13 @@
 #include <string>
 
 #include "sinkhole/dem.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
 using namespace sinkhole::dem;
+using namespace dem_test;
 
 namespace {
-constexpr double r = 0.75e-3;
 constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
 constexpr double infinite = std::numeric_limits<double>::infinity();
 

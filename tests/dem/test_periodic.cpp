@@ -7,12 +7,13 @@
 #include <string>
 
 #include "sinkhole/dem.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
 using namespace sinkhole::dem;
+using namespace dem_test;
 
 namespace {
-constexpr double r = 0.75e-3;
 
 template <int Dim>
 Domain<Dim> periodic_box(double length, unsigned mask) {

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "sinkhole/dem.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
 using namespace sinkhole::dem;
+using namespace dem_test;
 
 namespace {
-constexpr double deg = constants::pi / 180.0;
 constexpr double R = 0.025;  // pipe radius (m)
 
 template <int Dim>

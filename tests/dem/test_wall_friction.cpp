@@ -8,21 +8,15 @@
 #include <cmath>
 
 #include "sinkhole/dem.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
 using namespace sinkhole::dem;
+using namespace dem_test;
 
 namespace {
-constexpr double deg = constants::pi / 180.0;
-constexpr double r = 0.75e-3;
 constexpr double rho = 2650.0;
 
-SystemSettings undamped() {
-  SystemSettings s;
-  s.threads = 1;
-  s.local_damping = 0.0;
-  return s;
-}
 
 double kinetic(const Particles<2>& p, std::size_t i) {
   return 0.5 * p.mass[i] * p.velocity[i].squaredNorm() + 0.5 * p.inertia[i] * p.spin[i] * p.spin[i];

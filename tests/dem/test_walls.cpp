@@ -5,15 +5,11 @@
 #include <cmath>
 
 #include "sinkhole/dem.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
 using namespace sinkhole::dem;
-
-namespace {
-constexpr double deg = constants::pi / 180.0;
-constexpr double r = 0.75e-3;
-
-}  // namespace
+using namespace dem_test;
 
 TEST_CASE("pipe_gap_is_radial_distance_outside_the_defect") {
   const Wall<2> pipe = Wall<2>::pipe(Vec<2>(0, 0), 0.025, Defect{DefectShape::slot, 0.004}, 90 * deg);

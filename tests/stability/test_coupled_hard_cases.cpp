@@ -20,12 +20,12 @@
 #include "sinkhole/coupling.hpp"
 #include "sinkhole/darcy/flow.hpp"
 #include "sinkhole/dem.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
+using namespace stability_test;
 
 namespace {
-constexpr double rho_s = 2650.0;
-constexpr double d = 1.5e-3;
 
 std::string error_text(auto&& fn) {
   try {

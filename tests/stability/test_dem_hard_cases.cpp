@@ -22,12 +22,13 @@
 
 #include "sinkhole/dem.hpp"
 #include "sinkhole/dem/packing.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
 using namespace sinkhole::dem;
+using namespace stability_test;
 
 namespace {
-constexpr double rho_s = 2650.0;
 constexpr double g_acc = 9.81;
 
 template <int Dim>

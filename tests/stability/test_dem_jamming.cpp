@@ -16,13 +16,13 @@
 #include <utility>
 
 #include "sinkhole/dem.hpp"
+#include "helpers.hpp"
 
 using namespace sinkhole;
 using namespace sinkhole::dem;
+using namespace stability_test;
 
 namespace {
-constexpr double rho_s = 2650.0;
-constexpr double d = 1.5e-3;     // grain diameter (Table 5.1)
 constexpr double R = 0.025;      // pipe radius (DESIGN section 6: 25 mm)
 constexpr double W = 16 * d;     // box width
 
