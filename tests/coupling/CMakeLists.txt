@@ -1,7 +1,10 @@
 # Coupling tests: every test_*.cpp joins test_coupling (label unit, a few seconds each); every
 # validation_*.cpp joins test_coupling_validation (label validation, long runs).
 file(GLOB coupling_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-sinkhole_add_test(coupling SOURCES ${coupling_unit_sources} LABELS unit TIMEOUT 300)
+# Under ASan+UBSan the guo-run4 coupled window (103 s there) is left out: the balance and jet-column
+# cases run the same coupling loop, porosity map, Darcy solve and drag on smaller scenes.
+sinkhole_add_test(coupling SOURCES ${coupling_unit_sources} LABELS unit TIMEOUT 300
+                  SANITIZER_SKIP guo_run4_short_coupled_window_keeps_the_grain_ledger)
 file(GLOB coupling_validation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation_*.cpp)
 if(coupling_validation_sources)
   sinkhole_add_test(coupling_validation SOURCES ${coupling_validation_sources} LABELS validation TIMEOUT 3600)
