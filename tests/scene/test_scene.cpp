@@ -3,10 +3,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include <sinkhole/scene.hpp>
 
@@ -125,6 +127,9 @@ std::string run_text() {
   std::string t = small_scene;
   t.replace(t.find("duration = \"0.05 s\""), 19, "duration = \"0.04 s\"");
   t += "[output]\nevery = \"0.002 s\"\nsync_every = \"0.01 s\"\ncheckpoint_every = \"0.01 s\"\n";
+  // a measurement sphere in the bed beside the slot, and a head probe at its centre
+  t += "[[probe]]\nkind = \"sphere\"\nname = \"bed\"\ncentre = [\"5 mm\", \"6 mm\"]\nradius = \"3 mm\"\n";
+  t += "[[probe]]\nkind = \"head\"\nname = \"h\"\npoint = [\"5 mm\", \"6 mm\"]\n";
   return t;
 }
 
@@ -176,6 +181,37 @@ TEST_CASE("a_run_stopped_after_a_checkpoint_and_resumed_matches_the_uninterrupte
                                       "grains", "simulated_seconds", "wall_seconds", "particle_steps_per_s", "events",
                                       "per_unit_width"});
   CHECK(whole.water_rate > 0.0);  // water drains through the slot
+
+  // the probes' columns: a physical porosity, compression on average under the bed's weight (the
+  // bed drains into the slot, so some rows hold no contact in the sphere), a head between the slot
+  // (0, the datum) and the reservoir surface (14 + 10 mm)
+  std::istringstream rows(a);
+  std::string header, line;
+  std::getline(rows, header);
+  CHECK(header.find(",bed_porosity,bed_sxx,bed_syy,bed_sxy,bed_vx,bed_vy,bed_grains,h_head") != std::string::npos);
+  std::vector<std::string> names;
+  {
+    std::istringstream h(header);
+    for (std::string key; std::getline(h, key, ',');) names.push_back(key);
+  }
+  double syy_sum = 0.0;
+  int n_rows = 0;
+  while (std::getline(rows, line)) {
+    std::istringstream v(line);
+    std::map<std::string, double> row;
+    std::string value;
+    for (std::size_t k = 0; k < names.size() && std::getline(v, value, ','); ++k) row[names[k]] = std::stod(value);
+    REQUIRE(row.size() == names.size());
+    CHECK(row["bed_porosity"] > 0.1);  // areal voidage of a disk packing: about 0.2-0.3
+    CHECK(row["bed_porosity"] < 0.4);
+    CHECK(row["bed_grains"] >= 3);
+    CHECK(row["h_head"] > 0.0);
+    CHECK(row["h_head"] < 0.0245);
+    syy_sum += row["bed_syy"];
+    ++n_rows;
+  }
+  CHECK(n_rows == 21);  // every 2 ms over 40 ms, and t = 0
+  CHECK(syy_sum / n_rows > 0.0);
 }
 
 TEST_CASE("the_accuracy_preset_sets_the_defaults_and_explicit_keys_win") {

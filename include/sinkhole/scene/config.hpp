@@ -291,6 +291,7 @@ inline int line_of(const toml::value& v) {
 inline void walk(const toml::value& table, const std::string& prefix, const std::map<std::string, const KeySpec*>& specs,
                  const std::string& source, std::map<std::string, Value>& out) {
   for (const auto& [name, value] : table.as_table()) {
+    if (prefix.empty() && name == "probe") continue;  // [[probe]] tables: scene/probes.hpp reads them
     std::string key = prefix.empty() ? name : prefix + "." + name;
     int line = line_of(value);
     std::string where = source + ":" + std::to_string(line) + ": key '" + key + "'";

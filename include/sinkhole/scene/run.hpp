@@ -6,6 +6,8 @@
 //                   water_level (m), void_depth (sand surface minus the top of the grains over the
 //                   defect, m), max_re (largest pore Re of the last exchange), kinetic_energy and
 //                   rotational_energy (J), grains, sand_volume and water_volume (cumulative);
+//                   then the columns of the scene file's [[probe]] tables (scene/probes.hpp:
+//                   measurement-sphere porosity, stress, grain velocity; head probes);
 //                   numbers with 17 significant digits (a resumed run reproduces it bit for bit)
 //   summary.json    sand_rate, water_rate, window, ratio, erosion_angle_deg, max_re, grains,
 //                   simulated_seconds, wall_seconds, particle_steps_per_s, events, per_unit_width
@@ -36,6 +38,7 @@
 #include "../io/checkpoint.hpp"
 #include "../io/vtk.hpp"
 #include "config.hpp"
+#include "probes.hpp"
 #include "scene.hpp"
 #include "schema.hpp"
 
@@ -153,10 +156,12 @@ public:
       io::discard_stale_temporaries(ckpt);
       auto in = io::load_checkpoint(ckpt);
       read_header(in);
+      read_probes();
       scene_ = std::make_unique<SceneT>(cfg_, in);
       in.expect_end();
     } else {
       text_ = config_text;
+      read_probes();
       scene_ = std::make_unique<SceneT>(cfg_);  // validation and packing: nothing written before
       fs::create_directories(opt_.out);
       write_snapshot();
@@ -233,12 +238,24 @@ private:
   std::unique_ptr<SceneT> scene_;
   std::string text_;
   double wall_before_ = 0.0;
-  // rows: t, sand rate, water rate, level, void depth, max Re, KE, rot. KE, grains, sand vol, water vol
-  static constexpr int ncol = 11;
+  // rows: t, sand rate, water rate, level, void depth, max Re, KE, rot. KE, grains, sand vol, water vol,
+  // then the probes' columns
+  static constexpr std::size_t base_columns = 11;
+  Probes<Dim> probes_;
   std::vector<double> rows_, rows_t_, rows_sand_, rows_water_;
   double last_row_t_ = 0.0, last_row_sand_ = 0.0;
   double next_row_ = 0.0, next_sync_ = 0.0, next_ck_ = 0.0;  // saved: a resumed run keeps the schedule
   int snapshots_ = 0;
+
+  // The scene file's [[probe]] tables (the text is parsed again: Config keeps only the schema's keys).
+  void read_probes() {
+    std::istringstream is(text_);
+    probes_ = parse_probes<Dim>(toml::parse(is, cfg_.source()), cfg_.source());
+    if constexpr (!SceneT::has_darcy)
+      for (const auto& h : probes_.heads())
+        throw Error(cfg_.source() + ": probe '" + h.name + "': a head probe needs the darcy effect");
+  }
+  std::size_t columns() const { return base_columns + probes_.header().size(); }
 
   static double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -250,10 +267,16 @@ private:
     const auto e = s.system().energy();
     double re = 0.0;
     if constexpr (SceneT::has_darcy) re = s.template effect<DarcyFlowOf<SceneT>>().coupling().last_exchange().max_reynolds;
-    const double row[ncol] = {t, rate, s.water_rate(), s.water_level(), std::max(0.0, s.surface() - s.column_top()), re,
-                              e.kinetic_translational, e.kinetic_rotational, static_cast<double>(s.system().size()),
-                              sand, s.water_volume()};
-    rows_.insert(rows_.end(), row, row + ncol);
+    const double row[base_columns] = {t, rate, s.water_rate(), s.water_level(), std::max(0.0, s.surface() - s.column_top()),
+                                      re, e.kinetic_translational, e.kinetic_rotational,
+                                      static_cast<double>(s.system().size()), sand, s.water_volume()};
+    rows_.insert(rows_.end(), row, row + base_columns);
+    if (!probes_.empty()) {
+      probes_.measure(s.system());
+      if constexpr (SceneT::has_darcy) probes_.measure_heads(s.template effect<DarcyFlowOf<SceneT>>().flow());
+      const auto v = probes_.values();
+      rows_.insert(rows_.end(), v.begin(), v.end());
+    }
     rows_t_.push_back(t);
     rows_sand_.push_back(sand);
     rows_water_.push_back(s.water_volume());
@@ -272,11 +295,14 @@ private:
   void write_timeseries() const {
     std::ofstream f(opt_.out / "timeseries.csv");
     f << "t,sand_rate,water_rate,water_level,void_depth,max_re,kinetic_energy,rotational_energy,grains,sand_volume,"
-         "water_volume\n";
+         "water_volume";
+    for (const auto& h : probes_.header()) f << "," << h;
+    f << "\n";
     char b[32];
+    const std::size_t ncol = columns();
     for (std::size_t r = 0; r < rows_t_.size(); ++r) {
-      for (int c = 0; c < ncol; ++c) {
-        std::snprintf(b, sizeof b, "%.17g", rows_[r * ncol + static_cast<std::size_t>(c)]);
+      for (std::size_t c = 0; c < ncol; ++c) {
+        std::snprintf(b, sizeof b, "%.17g", rows_[r * ncol + c]);
         f << (c ? "," : "") << b;
       }
       f << "\n";
