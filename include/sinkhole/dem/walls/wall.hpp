@@ -136,7 +136,8 @@ public:
       case Kind::plane_with_orifice: return gap_orifice_plane(x, n);
       case Kind::pipe: return gap_pipe(x, n);
     }
-    return 0.0;
+    n = normal_;  // not reached (every kind is handled); keeps n defined for the compiler
+    return normal_.dot(x - point_);
   }
 
   /// True when a grain centre at x has passed through the defect (eroded).
