@@ -108,10 +108,9 @@ TEST_CASE("locate_maps_cartesian_points_to_the_cell_that_contains_them") {
 }
 
 TEST_CASE("k_ratio_follows_e3_over_1_plus_e_and_clamps_porosity_with_a_count") {
-  // f(e) = e^3/(1+e): e = 1 -> 0.5, e0 = 2/3 (n = 0.4) -> (8/27)/(5/3) = 8/45
-  CHECK(k_ratio(1.0, 2.0 / 3.0) == doctest::Approx(0.5 / (8.0 / 45.0)));
-  CHECK(k_ratio(0.7, 0.7) == doctest::Approx(1.0));
+  // f(e) = e^3/(1+e): n = 0.5 (e = 1) -> 0.5, n0 = 0.4 (e0 = 2/3) -> (8/27)/(5/3) = 8/45
   PorosityLaw law{0.074, 0.4, 0.2, 0.9};
+  CHECK(law.conductivity(0.5) / law.k0 == doctest::Approx(0.5 / (8.0 / 45.0)));
   CHECK(law.conductivity(0.4) == doctest::Approx(0.074));
   std::vector<double> n = {0.4, 0.5, 0.05, 0.99, 0.3}, k;
   auto u = conductivity_from_porosity(n, law, k);

@@ -7,6 +7,7 @@
 #include "../core/constants.hpp"
 #include "../core/error.hpp"
 #include "../core/units.hpp"
+#include "../core/void_ratio.hpp"
 #include "detail/check.hpp"
 
 namespace sinkhole::analytical {
@@ -21,13 +22,13 @@ inline units::unit_weight water_unit_weight() {
 inline double void_ratio(double porosity) {
   detail::check(porosity > 0.0 && porosity < 1.0,
                 [&] { return "porosity n must be in (0, 1), got " + detail::number_text(porosity); });
-  return porosity / (1.0 - porosity);
+  return void_ratio_of(porosity);
 }
 
 /// f(e) = e^3/(1 + e), the void-ratio dependence of Kozeny–Carman (Sec. 5.2.3).
 inline double kozeny_carman_void_function(double void_ratio_e) {
   detail::check(void_ratio_e > 0.0, "void ratio e must be > 0");
-  return void_ratio_e * void_ratio_e * void_ratio_e / (1.0 + void_ratio_e);
+  return kozeny_carman_shape(void_ratio_e);
 }
 
 /// The constants of Eq. 3.4 for sand (Lambe and Whitman): shape factor C_s = 2.5 and

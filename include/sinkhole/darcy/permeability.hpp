@@ -1,9 +1,8 @@
 #pragma once
-// Raw-double permeability kernel for the grid: k(e) = k0 f(e) / f(e0), f(e) = e^3 / (1 + e),
+// Per-cell permeability from porosity for the grid: k(e) = k0 f(e) / f(e0), f(e) = e^3 / (1 + e),
 // e = n / (1 - n) (Section 5.2.3 and Sec. 7.3.2: "the permeability is proportional to
-// e^3/(1+e)"). The unit-checked analytical version (Kozeny-Carman, Eq. 3.4/7.14, Boost.Units)
-// lives in analytical/permeability.hpp; this double-only copy is for the per-cell update and is to
-// be folded into the analytical one later.
+// e^3/(1+e)"), with the raw kernels of core/void_ratio.hpp that analytical/permeability.hpp
+// (Kozeny-Carman, Eq. 3.4/7.14, Boost.Units) also uses.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -11,17 +10,9 @@
 #include <vector>
 
 #include "../core/error.hpp"
+#include "../core/void_ratio.hpp"
 
 namespace sinkhole::darcy {
-
-/// Void ratio e = n / (1 - n).
-inline double void_ratio(double porosity) { return porosity / (1.0 - porosity); }
-
-/// f(e) = e^3 / (1 + e) (Section 5.2.3).
-inline double permeability_shape(double e) { return e * e * e / (1.0 + e); }
-
-/// k(e) / k(e0) = f(e) / f(e0).
-inline double k_ratio(double e, double e0) { return permeability_shape(e) / permeability_shape(e0); }
 
 /// The porosity law of a cell: k = k0 f(e(n)) / f(e(n0)) with n clamped to [n_min, n_max].
 /// Defaults: n in [0.20, 0.90]. Below 0.2 no sand packing exists (densest random packing of
@@ -39,7 +30,9 @@ struct PorosityLaw {
     require(n_min > 0 && n_max < 1 && n_min < n_max, "PorosityLaw: need 0 < n_min < n_max < 1");
   }
   /// k(n) without clamping bookkeeping; n must already be in (0, 1).
-  double conductivity(double n) const { return k0 * k_ratio(void_ratio(n), void_ratio(n0)); }
+  double conductivity(double n) const {
+    return k0 * kozeny_carman_shape(void_ratio_of(n)) / kozeny_carman_shape(void_ratio_of(n0));
+  }
 };
 
 /// Result of applying the porosity law over a field.
@@ -62,7 +55,7 @@ inline PorosityUpdate conductivity_from_porosity(const std::vector<double>& poro
   law.validate();
   PorosityUpdate u;
   k.resize(porosity.size());
-  const double f0 = permeability_shape(void_ratio(law.n0));
+  const double f0 = kozeny_carman_shape(void_ratio_of(law.n0));
   for (std::size_t c = 0; c < porosity.size(); ++c) {
     double n = porosity[c];
     require(!std::isnan(n), "darcy: porosity of cell " + std::to_string(c) + " is NaN");
@@ -73,7 +66,7 @@ inline PorosityUpdate conductivity_from_porosity(const std::vector<double>& poro
       n = law.n_max;
       ++u.clamped_high;
     }
-    k[c] = law.k0 * permeability_shape(void_ratio(n)) / f0;
+    k[c] = law.k0 * kozeny_carman_shape(void_ratio_of(n)) / f0;
   }
   return u;
 }
