@@ -240,7 +240,7 @@ double conservative_stable_step(const Grid<Coord>& g, const Fields<Coord::dim>& 
   return limit;
 }
 
-#if !defined(SINKHOLE_DARCY_AVX2_CLONES) && defined(__x86_64__) && defined(__GNUC__)
+#if !defined(SINKHOLE_DARCY_AVX2_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define SINKHOLE_DARCY_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #elif !defined(SINKHOLE_DARCY_AVX2_CLONES)
 #define SINKHOLE_DARCY_AVX2_CLONES
@@ -263,7 +263,7 @@ inline void refuse_step(double dt, double limit, const char* which) {
 /// (the row's boundary cell, updated elsewhere). Every neighbour has its
 /// own restrict pointer so that the loop vectorises without run-time alias checks; w holds
 /// 1/dx_a^2 and 1/(4 dx_a^2) for a = x, y, z. (In 2D the z pointers are unused.) Compiled twice,
-/// for the x86-64 baseline and for AVX2 (picked at load time, GCC's ifunc): the 4-wide loop is
+/// for the x86-64 baseline and for AVX2 (picked at load time, GCC's ifunc; clang 14 cannot clone templates): the 4-wide loop is
 /// 1.3x faster in 3D (2.9e8 -> 3.7e8 cell updates/s on one EPYC core; docs/darcy.md). No FMA
 /// either way, so both give the same bits.
 template <int Dim, bool Source>
