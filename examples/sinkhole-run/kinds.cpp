@@ -7,6 +7,7 @@ scene::RunSummary run_dry_3d(const scene::Config&, const std::string&, scene::Ru
 scene::RunSummary run_wet_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_supply_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_level_2d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_pipe_polar_2d(const scene::Config&, const std::string&, scene::RunOptions);
 
 const std::vector<Kind>& kinds() {
   static const std::vector<Kind> k{
@@ -15,6 +16,7 @@ const std::vector<Kind>& kinds() {
       {3, {"gravity", "walls", "darcy", "buoyancy"}, run_wet_3d},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_supply_3d},
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_level_2d},
+      {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_pipe_polar_2d, "polar"},
   };
   return k;
 }

@@ -16,15 +16,17 @@ struct Kind {
   int dimension;
   std::vector<std::string> effects;  // as listed in a scene file (sorted on lookup)
   RunFn run;
+  std::string grid = "cartesian";    // darcy.grid of the scenes with water
 };
 
 const std::vector<Kind>& kinds();
 
 }  // namespace sinkhole::run
 
-#define SINKHOLE_RUN_KIND(fn, Dim, ...)                                                                  \
+#define SINKHOLE_RUN_KIND_ON(fn, Dim, Coord, ...)                                                        \
   namespace sinkhole::run {                                                                            \
   scene::RunSummary fn(const scene::Config& c, const std::string& text, scene::RunOptions o) {         \
-    return scene::run_scene<scene::Scene<Dim, Cartesian<Dim>, __VA_ARGS__>>(c, text, std::move(o));    \
+    return scene::run_scene<scene::Scene<Dim, Coord, __VA_ARGS__>>(c, text, std::move(o));             \
   }                                                                                                    \
   }
+#define SINKHOLE_RUN_KIND(fn, Dim, ...) SINKHOLE_RUN_KIND_ON(fn, Dim, Cartesian<Dim>, __VA_ARGS__)

@@ -69,11 +69,13 @@ const sinkhole::run::Kind& pick(const scene::Config& c) {
   for (const auto& k : sinkhole::run::kinds()) {
     auto have = k.effects;
     std::sort(have.begin(), have.end());
-    if (k.dimension == c.integer("dimension") && have == want) return k;
+    const bool wet = std::find(have.begin(), have.end(), "darcy") != have.end();
+    if (k.dimension == c.integer("dimension") && have == want && (!wet || k.grid == c.text("darcy.grid"))) return k;
     offered += offered.empty() ? "" : "; ";
     offered += std::to_string(k.dimension) + "D [";
     for (std::size_t i = 0; i < k.effects.size(); ++i) offered += (i ? ", " : "") + k.effects[i];
     offered += "]";
+    if (wet) offered += " on a " + k.grid + " grid";
   }
   throw Error(c.where("effects") + ": this combination is not built into sinkhole-run; it offers: " + offered);
 }

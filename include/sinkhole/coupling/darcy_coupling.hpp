@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -69,6 +70,9 @@ struct DarcyCouplingSettings {
   darcy::PatchId top_patch = -1;                // head patch that follows the water level (-1: none)
   bool track_water_level = false;               // WaterLevel on (needs top_patch >= 0)
   WaterLevelSettings water{};
+  std::vector<std::uint8_t> far_field;          // per cell (or empty): 1 = porosity held at law.n0
+                                                // (sand the DEM does not simulate, e.g. beyond a
+                                                // bed that fills only part of the grid)
   std::function<void(const std::string&)> warn; // warnings (default: one line on stderr)
 
   void validate() const {
@@ -136,6 +140,8 @@ public:
     }
     if (!s_.warn) s_.warn = [](const std::string& m) { std::cerr << "warning: " << m << "\n"; };
     const std::size_t N = flow.size();
+    require(s_.far_field.empty() || s_.far_field.size() == N,
+            "DarcyCoupling: far_field has " + std::to_string(s_.far_field.size()) + " entries for " + std::to_string(N) + " cells");
     n_.assign(N, s_.law.n0);
     share_.assign(N, 0.0);
     for (int a = 0; a < grid_dim; ++a) {
@@ -172,6 +178,8 @@ public:
     // 1. porosity
     map_.map(p, field_);
     const std::size_t N = flow_->size();
+    for (std::size_t c = 0; c < s_.far_field.size(); ++c)
+      if (s_.far_field[c]) field_.porosity[c] = s_.law.n0;
     double nsum = 0.0;
     std::size_t ncount = 0;
     for (std::size_t c = 0; c < N; ++c) {

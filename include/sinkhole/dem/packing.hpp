@@ -18,7 +18,8 @@
 //     measured by deterministic Monte Carlo), counting the parts of the grains already placed
 //     that reach into the layer;
 //  3. they are placed at random, at `initial_radius_fraction` of their size, avoiding overlaps
-//     where `placement_attempts` allow (an overlap left over is harmless: see 5);
+//     where `placement_attempts` allow (an overlap left over is harmless: see 5; a grain whose
+//     every try cut into a wall, e.g. fell inside a pipe, is left out);
 //  4. a temporary lid closes the layer; the grains below are held fixed; the grains grow to full
 //     size in `expansion_stages` stages with contact friction `deposition_friction` (0 lets them
 //     rearrange to the target, which lies below random close packing for n > 0.36 in 3D), under
@@ -557,6 +558,7 @@ PackingReport pack_layers(System<Dim, Law>& sys, const PackingSpec<Dim>& spec, c
     for (const double R : radii) {
       const double r = s0 * R;
       VecD x = VecD::Zero();
+      bool in_wall = true;  // the last try lies inside a wall (a pipe): such a grain is not placed
       for (int attempt = 0; attempt < std::max(1, spec.placement_attempts); ++attempt) {
         for (int k = 0; k < Dim; ++k) {
           double a = spec.lo[k], b = spec.hi[k];
@@ -565,12 +567,13 @@ PackingReport pack_layers(System<Dim, Law>& sys, const PackingSpec<Dim>& spec, c
           if (b < a) a = b = 0.5 * (a + b);
           x[k] = a + (b - a) * u01(rng);
         }
-        bool clash = false;
+        in_wall = false;
         VecD nrm;
         for (const auto& w : sys.walls())
-          if (w.gap(x, nrm) < r) { clash = true; break; }
-        if (!clash && !grid.overlaps(x, r)) break;
+          if (w.gap(x, nrm) < r) { in_wall = true; break; }
+        if (!in_wall && !grid.overlaps(x, r)) break;
       }
+      if (in_wall) continue;  // an overlap with a grain relaxes (5), one with a wall's inside does not
       grid.insert(x, r);
       placed.emplace_back(x, R);
     }

@@ -1,8 +1,9 @@
 #pragma once
 // Effects of a Scene<Dim, Coord, Effects...> (scene.hpp), named at compile time:
 //   Gravity                     g along -vertical (dem::Gravity)
-//   Walls                       the container's walls (or a periodic floor) and the defect from
-//                               [box] and [defect]; no per-step hook (walls are part of the System)
+//   Walls                       the container's walls (or a periodic floor), the pipe and the
+//                               defect from [box], [pipe] and [defect]; no per-step hook (walls
+//                               are part of the System)
 //   DarcyFlow<Solver, Closure>  the water: a darcy::Flow<Coord> on the bed and the
 //                               coupling::DarcyCoupling<Coord, Closure> effect (drag; exchange
 //                               every darcy.interval); Solver is a tag below, Closure one of
@@ -19,6 +20,7 @@
 //   setup_walls(ctx)  before packing (walls closed)     open(ctx)   after packing: open the defect
 //   setup(ctx)        after packing or restore          save(w) / load(r)  extra checkpoint state
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -81,6 +83,9 @@ struct Walls {
       }
       const std::size_t first = sys.walls().add_box(g.lo, g.hi, true);
       defect_wall = g.place == DefectPlace::side ? first : first + 2 * static_cast<std::size_t>(up);
+      if (g.has_pipe()) {  // closed while packing (the packing fills only the space outside it)
+        defect_wall = sys.add_wall(dem::Wall<Dim>::pipe(g.pipe_centre, g.pipe_radius));
+      }
     }
     template <class Ctx>
     void open(Ctx& ctx) {
@@ -88,6 +93,8 @@ struct Walls {
       constexpr int up = Dim - 1;
       if (g.place == DefectPlace::floor)
         ctx.system.walls()[defect_wall] = dem::Wall<Dim>::floor_with_orifice(0.0, g.defect_centre, g.defect);
+      else if (g.place == DefectPlace::pipe)
+        ctx.system.walls()[defect_wall] = dem::Wall<Dim>::pipe(g.pipe_centre, g.pipe_radius, g.defect, g.defect_angle);
       else if (g.place == DefectPlace::side) {
         Vec<Dim> u = Vec<Dim>::Zero();
         if constexpr (Dim == 3) u = Vec<Dim>::UnitY();
@@ -113,9 +120,10 @@ struct DarcyFlow {
   template <int Dim, class Coord>
   class State {
     static_assert(Coord::space_dim == Dim, "DarcyFlow: the grid's coordinates are for another dimension");
-    static_assert(std::is_same_v<Coord, Cartesian<Dim>>,
-                  "DarcyFlow: scenes build Cartesian grids over the bed; for Polar or Axisymmetric grids build "
-                  "the darcy::Flow and coupling::DarcyCoupling directly (coupling.hpp)");
+    static_assert(std::is_same_v<Coord, Cartesian<Dim>> || std::is_same_v<Coord, Polar>,
+                  "DarcyFlow: scenes build Cartesian grids over the bed or (2D pipe scenes) the Polar grid around "
+                  "the pipe; for Axisymmetric grids build the darcy::Flow and coupling::DarcyCoupling directly");
+    static constexpr bool polar = std::is_same_v<Coord, Polar>;
 
   public:
     using Flow = darcy::Flow<Coord>;
@@ -131,10 +139,68 @@ struct DarcyFlow {
     void setup(Ctx& ctx) {
       const auto& g = ctx.geometry;
       const auto& c = ctx.config;
-      constexpr int up = Dim - 1;
       const double d = g.diameter;
+      require(c.text("darcy.grid") == (polar ? "polar" : "cartesian"),
+              c.where("darcy.grid") + ": this scene type builds a " + (polar ? "Polar" : "Cartesian") + " grid");
       double h = c.si("darcy.cell_size");
       if (h <= 0.0) h = g.place == DefectPlace::none ? 2.0 * d : std::min(2.0 * d, g.defect.size / 3.0);
+      double surface = ctx.surface;  // the fluid domain's sand surface (datum: the floor)
+      if constexpr (polar) surface = build_polar(ctx, h);
+      else build_cartesian(ctx, h);
+      const double level0 = surface + g.water_depth;  // free surface
+      level_ = level0;
+      flow_->boundary().set_level(top_, level0);
+      if (restored_head_.size() == flow_->size()) flow_->set_head(restored_head_);
+      else flow_->set_head(level0);
+
+      typename Coupling::Settings s;
+      s.interval = c.si("darcy.interval");
+      // k0 is given at the packed porosity; in 2D that is the 3D porosity of the areal voidage.
+      const double n0 = Dim == 2 ? coupling::porosity_3d_from_2d(g.porosity) : g.porosity;
+      s.law = darcy::PorosityLaw{c.si("water.conductivity"), n0};
+      s.law.validate();
+      if constexpr (!polar)
+        for (int a = 0; a < Dim - 1; ++a) s.porosity.periodic[a] = g.periodic;
+      s.far_field = far_field_;
+      const std::string map = c.text("darcy.porosity_map");
+      s.porosity.method = map == "subsampled" ? coupling::PorosityMethod::subsampled
+                          : map == "measurement-sphere" ? coupling::PorosityMethod::measurement_sphere
+                                                        : coupling::PorosityMethod::exact;
+      s.buoyancy = ctx.buoyancy;
+      s.solver.solver = Solver::solver;
+      s.solver.tolerance = c.number("darcy.tolerance");
+      s.top_patch = top_;
+      s.reynolds_diameter = d;
+      s.warn = [](const std::string& m) {  // the first few per process (the state is rebuilt at sync points)
+        static int shown = 0;
+        if (shown < 5) std::fprintf(stderr, "warning: %s\n", m.c_str());
+        if (++shown == 5) std::fprintf(stderr, "warning: (further coupling warnings are not shown)\n");
+      };
+      if (ctx.water_level) {
+        s.track_water_level = true;
+        s.water.initial_level = restored_ ? restored_level_ : level0;
+        s.water.sand_surface = surface;
+        const double area = c.si("water.reservoir_area");
+        s.water.area = area > 0.0 ? area : g.plan_area();
+        s.water.sand_porosity = n0;
+        s.water.drain_level = g.defect_elevation;
+        s.water.datum = 0.0;
+      }
+      fluid_ = std::make_unique<Coupling>(*flow_, s);
+      if (inlet_ >= 0) flow_->boundary().set_level(inlet_, inlet_head_ + inlet_rate_ * ctx.system.time());
+      fluid_->exchange(ctx.system.particles(), ctx.system.time());
+      time_ = ctx.system.time();
+    }
+
+    // Cartesian cells of size h over the bed (box x floor..surface); head on top, the defect on
+    // the floor or the side wall, the optional floor inlet.
+    template <class Ctx>
+    void build_cartesian(Ctx& ctx, double h) {
+      const auto& g = ctx.geometry;
+      const auto& c = ctx.config;
+      constexpr int up = Dim - 1;
+      require(!g.has_pipe(), c.where("pipe.radius") + ": a Cartesian grid would let the water through the pipe's "
+                                                      "interior; pipe scenes use darcy.grid = \"polar\" (2D)");
       typename darcy::Grid<Coord>::Point lo{}, hi{};
       typename darcy::Grid<Coord>::Index n{};
       for (int a = 0; a < Dim; ++a) {
@@ -143,9 +209,7 @@ struct DarcyFlow {
         n[a] = std::max(1, static_cast<int>(std::lround((hi[a] - lo[a]) / h)));
       }
       flow_ = std::make_unique<Flow>(darcy::Grid<Coord>::uniform(Coord{}, lo, hi, n));
-      const double level0 = ctx.surface + g.water_depth;  // free surface (datum: the floor)
-      level_ = level0;
-      top_ = flow_->boundary().add_head("water", darcy::Side{up, true}, level0);
+      top_ = flow_->boundary().add_head("water", darcy::Side{up, true}, 0.0);
       const double half = 0.5 * g.defect.size;
       auto inside = [&](const Vec<Dim>& x, int skip) {
         const bool circle = g.defect.shape == dem::DefectShape::circle;
@@ -164,7 +228,7 @@ struct DarcyFlow {
         defect_ = flow_->boundary().add_defect("defect", darcy::Side{0, false}, [&](const Vec<Dim>& x) { return inside(x, 0); });
       if (g.has_inlet()) {
         inlet_rate_ = g.inlet_rate;
-        inlet_head_ = level0 + g.inlet_head;  // excess head over the free surface
+        inlet_head_ = ctx.surface + g.water_depth + g.inlet_head;  // excess head over the free surface
         const double w = g.inlet_size > 0.0 ? 0.5 * g.inlet_size : std::numeric_limits<double>::infinity();
         inlet_ = flow_->boundary().add_head("inlet", darcy::Side{up, false}, inlet_head_, [&](const Vec<Dim>& x) {
           for (int a = 0; a < up; ++a)
@@ -172,44 +236,54 @@ struct DarcyFlow {
           return true;
         });
       }
-      if (restored_head_.size() == flow_->size()) flow_->set_head(restored_head_);
-      else flow_->set_head(level0);
+    }
 
-      typename Coupling::Settings s;
-      s.interval = c.si("darcy.interval");
-      // k0 is given at the packed porosity; in 2D that is the 3D porosity of the areal voidage.
-      const double n0 = Dim == 2 ? coupling::porosity_3d_from_2d(g.porosity) : g.porosity;
-      s.law = darcy::PorosityLaw{c.si("water.conductivity"), n0};
-      s.law.validate();
-      for (int a = 0; a < up; ++a) s.porosity.periodic[a] = g.periodic;
-      const std::string map = c.text("darcy.porosity_map");
-      s.porosity.method = map == "subsampled" ? coupling::PorosityMethod::subsampled
-                          : map == "measurement-sphere" ? coupling::PorosityMethod::measurement_sphere
-                                                        : coupling::PorosityMethod::exact;
-      s.buoyancy = ctx.buoyancy;
-      s.solver.solver = Solver::solver;
-      s.solver.tolerance = c.number("darcy.tolerance");
-      s.top_patch = top_;
-      s.reynolds_diameter = d;
-      s.warn = [](const std::string& m) {  // the first few per process (the state is rebuilt at sync points)
-        static int shown = 0;
-        if (shown < 5) std::fprintf(stderr, "warning: %s\n", m.c_str());
-        if (++shown == 5) std::fprintf(stderr, "warning: (further coupling warnings are not shown)\n");
-      };
-      if (ctx.water_level) {
-        s.track_water_level = true;
-        s.water.initial_level = restored_ ? restored_level_ : level0;
-        s.water.sand_surface = ctx.surface;
-        const double area = c.si("water.reservoir_area");
-        s.water.area = area > 0.0 ? area : g.plan_area();
-        s.water.sand_porosity = n0;
-        s.water.drain_level = g.defect_elevation;
-        s.water.datum = 0.0;
+    // The Polar grid of Eq. 7.14 around a semicircular pipe on the floor (Sec. 7.3.2, Fig. 7.3a):
+    // r from the pipe surface R to darcy.outer_radius, theta from 0 to pi (the floor on either
+    // side of the pipe is impermeable). Radial cells start at h on the pipe and grow by 6% per
+    // cell; in theta the defect's arc holds cells of h / R and the rest grows from it by 6%. The
+    // outer arc carries the head of the sand surface (its top is the surface above the pipe's
+    // crown), the slot's faces on the pipe the elevation head (zero pressure in the pipe). Cells
+    // whose centre lies outside the DEM bed (beyond the side walls or above the bed surface) hold
+    // the packed porosity: the sand there is not simulated. Returns the fluid's sand surface.
+    template <class Ctx>
+    double build_polar(Ctx& ctx, double h) {
+      const auto& g = ctx.geometry;
+      const auto& c = ctx.config;
+      if constexpr (Dim == 2) {
+        require(g.place == DefectPlace::pipe && g.pipe_centre[1] == 0.0,
+                c.where("darcy.grid") + ": the Polar grid needs a pipe on the floor (pipe.centre_height = 0) "
+                                        "with its defect (defect.kind = \"pipe\")");
+        require(!g.has_inlet(), c.where("water.inlet_head") + ": a Polar scene has no floor inlet");
+        const double R = g.pipe_radius;
+        double r_out = c.si("darcy.outer_radius");
+        if (r_out <= 0.0) r_out = ctx.surface;
+        require(r_out >= R + 4.0 * h, c.where("darcy.outer_radius") + ": the fluid domain must reach at least four "
+                                                                     "cells beyond the pipe's surface");
+        const double ratio = 1.06;
+        const int nr = std::max(4, static_cast<int>(std::ceil(std::log1p((r_out - R) * (ratio - 1.0) / h) / std::log(ratio))));
+        const double half = std::asin(0.5 * g.defect.size / R);  // the slot's half-angle (a chord D)
+        const double a0 = g.defect_angle;
+        darcy::Grid<Coord> grid(Polar(g.pipe_centre), {darcy::graded_edges(R, r_out, nr, ratio),
+                                                       darcy::refined_edges(0.0, constants::pi, a0 - half, a0 + half, h / R, ratio)});
+        flow_ = std::make_unique<Flow>(std::move(grid));
+        top_ = flow_->boundary().add_head("water", darcy::Side{0, true}, 0.0);
+        defect_ = flow_->boundary().add_defect("defect", darcy::Side{0, false}, [&](const Vec<Dim>& x) {
+          const Vec<Dim> u = x - g.pipe_centre;
+          return std::abs(std::atan2(u[1], u[0]) - a0) < half;
+        });
+        const auto& gr = flow_->grid();
+        far_field_.assign(gr.size(), 0);
+        for (std::size_t k = 0; k < gr.size(); ++k) {
+          const Vec<Dim> x = gr.cell_centre_cartesian(k);
+          far_field_[k] = x[0] < g.lo[0] || x[0] > g.hi[0] || x[1] > ctx.surface;
+        }
+        return std::max(r_out, ctx.surface);
+      } else {
+        (void)ctx;
+        (void)h;
+        return 0.0;
       }
-      fluid_ = std::make_unique<Coupling>(*flow_, s);
-      if (inlet_ >= 0) flow_->boundary().set_level(inlet_, inlet_head_ + inlet_rate_ * ctx.system.time());
-      fluid_->exchange(ctx.system.particles(), ctx.system.time());
-      time_ = ctx.system.time();
     }
 
     // ---- DEM hooks ----
@@ -251,6 +325,7 @@ struct DarcyFlow {
     darcy::PatchId top_ = -1, defect_ = -1, inlet_ = -1;
     double inlet_head_ = 0.0, inlet_rate_ = 0.0, level_ = 0.0, time_ = 0.0;
     std::vector<double> restored_head_;
+    std::vector<std::uint8_t> far_field_;
     double restored_level_ = 0.0;
     bool restored_ = false;
   };

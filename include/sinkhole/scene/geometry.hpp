@@ -14,7 +14,7 @@
 
 namespace sinkhole::scene {
 
-enum class DefectPlace { none, floor, side };
+enum class DefectPlace { none, floor, side, pipe };
 
 template <int Dim>
 struct SceneGeometry {
@@ -25,8 +25,11 @@ struct SceneGeometry {
   double bed_height = 0, diameter = 0, spread = 0, density = 0, porosity = 0;
   DefectPlace place = DefectPlace::none;
   dem::Defect defect{};
-  VecD defect_centre = VecD::Zero();          // on the wall's plane
+  VecD defect_centre = VecD::Zero();          // on the wall's plane (pipe: on its surface)
   double defect_elevation = 0;                // vertical coordinate of the defect's centre
+  double pipe_radius = 0;                     // 0: no pipe
+  VecD pipe_centre = VecD::Zero();            // on the pipe's axis (3D: the axis is along y)
+  double defect_angle = 0;                    // pipe defect: alpha (rad; pi/2 = crown)
   double water_depth = 0;
   double inlet_head = 0, inlet_rate = 0, inlet_size = 0;
 
@@ -38,6 +41,7 @@ struct SceneGeometry {
     return a;
   }
   bool has_inlet() const { return inlet_head != 0.0 || inlet_rate != 0.0; }
+  bool has_pipe() const { return pipe_radius > 0.0; }
   /// Horizontal distance of x from the defect's axis (floor) or from its wall (side, x).
   double distance_from_defect(const VecD& x) const {
     if (place == DefectPlace::side) return x[0] - lo[0];
@@ -83,8 +87,21 @@ SceneGeometry<Dim> read_geometry(const Config& c) {
   require(steps <= 1e10, c.where("contact.normal_stiffness") + ": the time step would be " + std::to_string(dt) +
                              " s, " + std::to_string(steps) + " steps for run.duration (at most 1e10)");
 
+  g.pipe_radius = c.si("pipe.radius");
+  if (g.has_pipe()) {
+    const double R = g.pipe_radius, hc = c.si("pipe.centre_height");
+    for (int k = 0; k < up; ++k) g.pipe_centre[k] = 0.5 * (g.lo[k] + g.hi[k]);
+    g.pipe_centre[up] = hc;
+    require(2.0 * R + 6.0 * d_max <= W, c.where("pipe.radius") + ": the pipe and three grain diameters on each side must fit in box.width");
+    require(hc + R + 2.0 * d_max <= g.bed_height,
+            c.where("pipe.centre_height") + ": the pipe's top must lie at least two grain diameters below bed.height");
+  }
   const std::string kind = c.text("defect.kind"), shape = c.text("defect.shape");
-  g.place = kind == "floor" ? DefectPlace::floor : kind == "side" ? DefectPlace::side : DefectPlace::none;
+  g.place = kind == "floor"  ? DefectPlace::floor
+            : kind == "side" ? DefectPlace::side
+            : kind == "pipe" ? DefectPlace::pipe
+                             : DefectPlace::none;
+  if (g.place == DefectPlace::pipe) require(g.has_pipe(), c.where("defect.kind") + ": a pipe defect needs a pipe (pipe.radius > 0)");
   if (g.place != DefectPlace::none) {
     const double size = c.si("defect.size");
     require(size > 0.0, c.where("defect.size") + ": an open defect needs a size > 0");
@@ -102,6 +119,15 @@ SceneGeometry<Dim> read_geometry(const Config& c) {
         require(g.defect_centre[k] - 0.5 * size > g.lo[k] && g.defect_centre[k] + 0.5 * size < g.hi[k],
                 c.where("defect.size") + ": the floor hole (with defect.offset) does not fit in the box");
       g.defect_elevation = 0.0;
+    } else if (g.place == DefectPlace::pipe) {
+      const double R = g.pipe_radius, alpha = c.si("defect.angle");
+      require(size < 2.0 * R, c.where("defect.size") + ": the defect is wider than the pipe's diameter");
+      g.defect_angle = alpha;
+      g.defect_centre = g.pipe_centre;
+      g.defect_centre[0] += R * std::cos(alpha);
+      g.defect_centre[up] += R * std::sin(alpha);
+      require(g.defect_centre[up] > 0.0, c.where("defect.angle") + ": the defect lies below the floor");
+      g.defect_elevation = g.defect_centre[up];
     } else {
       require(!g.periodic, c.where("defect.kind") + ": a side orifice needs side walls (box.periodic = false)");
       const double h = c.si("defect.height");

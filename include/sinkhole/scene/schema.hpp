@@ -5,12 +5,17 @@
 // Geometry (DEM convention: the last axis is vertical, the floor at 0):
 //   [box]    a container width (x) x depth (y, 3D only) x height, optionally periodic sideways;
 //   [bed]    grains packed layer by layer (dem/packing.hpp) from the floor to bed.height;
-//   [defect] a hole in the floor (a slot in 2D, a square or circular orifice in 3D) or in the side
-//            wall x = 0 (a lateral orifice, Ch. 5) -- closed while packing, opened at t = 0;
+//   [pipe]   an optional pipe across the box (2D: a circle; 3D: a cylinder along y) centred on x,
+//            its axis pipe.centre_height above the floor (0: the semicircular pipe of Sec. 7.3.2);
+//   [defect] a hole in the floor (a slot in 2D, a square or circular orifice in 3D), in the side
+//            wall x = 0 (a lateral orifice, Ch. 5) or in the pipe at angle defect.angle (Tables
+//            3.2, 4.1) -- closed while packing, opened at t = 0;
 //   [water]  the reservoir above the sand (its depth, a constant or falling level), the calibrated
 //            conductivity k0 at the bed's porosity, and an optional inlet in the floor whose head
 //            rises with time (the jet column);
-//   [darcy]  the grid (Cartesian cells of darcy.cell_size over the bed) and the coupling interval.
+//   [darcy]  the grid (Cartesian cells of darcy.cell_size over the bed, or in 2D pipe scenes the
+//            Polar grid of Eq. 7.14 around the pipe out to darcy.outer_radius) and the coupling
+//            interval.
 #include <string>
 
 #include "../core/unit_string.hpp"
@@ -27,6 +32,7 @@ inline constexpr ut::Dimension area = ut::length_dim.pow(2);
 inline constexpr ut::Dimension velocity = ut::length_dim * ut::time_dim.pow(-1);
 inline constexpr ut::Dimension density = ut::mass_dim * ut::length_dim.pow(-3);
 inline constexpr ut::Dimension stiffness = ut::mass_dim * ut::time_dim.pow(-2);
+inline constexpr ut::Dimension angle = ut::angle_dim;
 }  // namespace dims
 
 /// The effect names a scene file may list in `effects`.
@@ -70,13 +76,17 @@ inline Schema scene_schema() {
   s.push_back(number_key("contact.local_damping", "0.1", "PFC local damping alpha (Table 5.1)", 0, 1, true, false));
   s.push_back(number_key("contact.time_step_safety", "0.2", "dt = safety sqrt(m_min / k_max) (preset)", 0, 1, false, true));
   s.push_back(quantity_key("contact.skin", dims::length, "0 m", "Verlet skin; 0 = 0.1 d (preset)", 0, inf));
+  // ---- pipe ----
+  s.push_back(quantity_key("pipe.radius", dims::length, "0 m", "outer radius of a pipe across the box, centred on x; 0 = no pipe", 0, inf));
+  s.push_back(quantity_key("pipe.centre_height", dims::length, "0 m", "height of the pipe's axis above the floor (0: a semicircular pipe on the floor)", 0, inf));
   // ---- defect ----
-  s.push_back(text_key("defect.kind", "none", {"none", "floor", "side"},
-                       "where the hole is: none, the floor (centred), or the side wall x = 0 (lateral orifice)"));
+  s.push_back(text_key("defect.kind", "none", {"none", "floor", "side", "pipe"},
+                       "where the hole is: none, the floor (centred), the side wall x = 0 (lateral orifice), or the pipe"));
   s.push_back(text_key("defect.shape", "slot", {"slot", "square", "circle"}, "slot (2D); square or circle (3D)"));
   s.push_back(quantity_key("defect.size", dims::length, "0 m", "slot width, square side or circle diameter", 0, inf));
   s.push_back(quantity_key("defect.height", dims::length, "0 m", "side orifice: centre height above the floor", 0, inf));
   s.push_back(quantity_key("defect.offset", dims::length, "0 m", "floor hole: centre offset along x from the box centre"));
+  s.push_back(quantity_key("defect.angle", dims::angle, "90 deg", "pipe defect: position alpha on the pipe (90 deg crown, 0 springline, -90 deg invert)", -3.1415926535897932, 3.1415926535897932));
   // ---- water ----
   s.push_back(quantity_key("water.depth", dims::length, "0 m", "initial water depth above the sand surface", 0, inf));
   s.push_back(quantity_key("water.conductivity", dims::velocity, "0.025 m/s", "k0: hydraulic conductivity at the packed porosity (Ch. 5: 0.025, Sec. 7.3.2: 0.074)", 0, inf, false));
@@ -85,7 +95,10 @@ inline Schema scene_schema() {
   s.push_back(quantity_key("water.inlet_head_rate", dims::velocity, "0 m/s", "rise of the inlet head per second"));
   s.push_back(quantity_key("water.inlet_size", dims::length, "0 m", "inlet width (2D) or side (3D) centred in the floor; 0 = the whole floor", 0, inf));
   // ---- darcy ----
-  s.push_back(quantity_key("darcy.cell_size", dims::length, "0 m", "grid cell size; 0 = min(2 d, defect / 3) (preset)", 0, inf));
+  s.push_back(text_key("darcy.grid", "cartesian", {"cartesian", "polar"},
+                       "the grid's coordinates: Cartesian cells over the bed, or (2D pipe scenes) the Polar grid around the pipe (Eq. 7.14)"));
+  s.push_back(quantity_key("darcy.cell_size", dims::length, "0 m", "grid cell size (Polar: at the pipe surface, growing 6% per cell outwards); 0 = min(2 d, defect / 3) (preset)", 0, inf));
+  s.push_back(quantity_key("darcy.outer_radius", dims::length, "0 m", "Polar: outer radius of the fluid domain (its arc carries the head of the sand surface); 0 = the bed surface. Cells outside the DEM bed keep the packed porosity", 0, inf));
   s.push_back(quantity_key("darcy.interval", dims::time, "0.01 s", "coupling interval (Appendix B: 0.01 s) (preset)", 0, inf, false));
   s.push_back(text_key("darcy.porosity_map", "exact", {"exact", "subsampled", "measurement-sphere"},
                        "porosity map grains -> cells: exact overlap, sub-sampled, or the measurement sphere of Appendix B (preset)"));
