@@ -6,8 +6,11 @@
 //   coupled_porosity_sand   porosity-map method x cell size (d_p): sand rate
 //   coupled_porosity_water  the same runs: water rate
 //   coupled_darcy_tolerance relative residual of the steady solve: sand and water rate
+//   coupled_grain_size      grain size at fixed k0, slot and box (coarse-graining, Sec. 5.3): each
+//                           size settles its own bed (same seed, same bed height)
 // Error: |Q - Q_ref| / Q_ref for the sand discharge rate and the mean defect water inflow over the
 // rate window; a `chaos_floor` row (one grain moved by 1 nm) bounds what the window can resolve.
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -101,6 +104,40 @@ inline std::filesystem::path sweep_darcy_tolerance(const KnobOptions& opt, const
   for (std::size_t i = 1; i < tol.size(); ++i) {
     k.darcy_tolerance = tol[i];
     rate_rows(q, "", tol[i], run_wet(st.start, st.geometry, k, st.window), ref);
+  }
+  return q.path();
+}
+
+/// Grain size d at fixed permeability k0, slot (9 mm), box and bed height: the coarse-graining
+/// trade-off of Sec. 5.3 (the thesis's 1.5 mm grains stand for clusters of finer sand). Cost falls
+/// as about d^-3.5 (grains ~ d^-2, dt ~ d^1.5); the water rate should not move (k0 is fixed), the
+/// sand rate moves as the slot holds fewer or more grains (Beverloo's D - k d). Reference: 1.5 mm.
+inline std::filesystem::path sweep_grain_size(const KnobOptions& opt, const BedStudy& st) {
+  const std::vector<double> sizes = opt.quick ? std::vector<double>{1.5e-3, 2.25e-3} : std::vector<double>{1.0e-3, 1.25e-3, 1.5e-3, 1.8e-3, 2.25e-3};
+  const BedKnobs k;  // interval 1e-3 s, exact map, cells 2 d, kn = 1e6 N/m
+  const WindowResult ref = run_wet(st.start, st.geometry, k, st.window);
+  const double slot = st.geometry.slot * st.geometry.d_mean;
+  CsvWriter q(opt, "coupled_grain_size",
+              {"knob: mean grain diameter d (m) at fixed k0, slot 9 mm, box and bed height (each size settles its own bed)",
+               st.case_text(), coupled_case_text(st), st.window_text(),
+               "error: |Q - Q_ref| / Q_ref sand (method sand) and water (method water); reference: d = 1.5 mm (Table 5.1)",
+               "wall_seconds: CPU seconds of the run (single thread), settling excluded; work_units: grain-steps"});
+  for (const double d : sizes) {
+    WindowResult r = ref;
+    double grains = static_cast<double>(st.start.size());
+    if (d != st.geometry.d_mean) {
+      BedGeometry g = st.geometry;
+      g.d_mean = d;
+      g.slot = slot / d;
+      g.rows = static_cast<int>(std::lround(st.geometry.rows * st.geometry.d_mean / d));
+      const Bed bed = settled_bed(g);
+      grains = static_cast<double>(bed.size());
+      r = run_wet(bed, g, k, st.window);
+    }
+    q.row(std::string("sand"), d, relative_error(r.sand_rate, ref.sand_rate), ref.sand_rate, r.wall_seconds, grains * r.steps);
+    q.row(std::string("water"), d, relative_error(r.water_rate, ref.water_rate), ref.water_rate, r.wall_seconds, grains * r.steps);
+    std::printf("  grain size %.3g mm: %.0f grains, sand %.4g m^2/s, water %.4g m^2/s, %.3g CPU s\n", 1e3 * d, grains,
+                r.sand_rate, r.water_rate, r.wall_seconds);
   }
   return q.path();
 }

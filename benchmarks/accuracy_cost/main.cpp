@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   ac::KnobOptions opt;
   // Groups: a name selects all its knobs ("dem"), a dashed name one knob ("dem-skin").
   const std::set<std::string> all{"analytical", "darcy", "dem", "dem-dt", "dem-stiffness", "dem-skin", "coupled",
-                                  "presets", "coupled-interval", "coupled-porosity", "coupled-tolerance"};
+                                  "presets", "coupled-interval", "coupled-porosity", "coupled-tolerance",
+                                  "coupled-grain-size"};
   std::set<std::string> only{"analytical", "darcy", "dem", "coupled"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
       for (std::string g; std::getline(ss, g, ',');) {
         if (!all.count(g)) {
           std::cerr << "accuracy_cost: unknown group '" << g << "' in --only (analytical, darcy, dem, dem-dt, dem-stiffness, "
-                       "dem-skin, coupled, presets, coupled-interval, coupled-porosity, coupled-tolerance)\n";
+                       "dem-skin, coupled, presets, coupled-interval, coupled-porosity, coupled-tolerance, coupled-grain-size)\n";
           return 2;
         }
         only.insert(g);
@@ -42,7 +43,8 @@ int main(int argc, char** argv) {
     } else if (a == "--help" || a == "-h") {
       std::cout << "usage: accuracy_cost [--quick] [--only GROUP,...] [--out DIR]\n"
                    "  groups: analytical, darcy, dem (dem-dt, dem-stiffness, dem-skin),\n"
-                   "          coupled (presets, coupled-interval, coupled-porosity, coupled-tolerance)\n"
+                   "          coupled (presets, coupled-interval, coupled-porosity, coupled-tolerance,\n"
+                   "          coupled-grain-size)\n"
                    "  writes one CSV per knob (method, knob_value, error, reference, wall_seconds, work_units)\n"
                    "  under DIR (default results/accuracy_cost); --quick: fewer points, shorter timing and window\n";
       return 0;
@@ -66,7 +68,7 @@ int main(int argc, char** argv) {
     group("analytical", [&] { return ac::run_analytical_knobs(opt); });
     group("darcy", [&] { return ac::run_darcy_knobs(opt); });
     const char* bed_groups[] = {"dem-dt", "dem-stiffness", "dem-skin", "presets", "coupled-interval", "coupled-porosity",
-                                "coupled-tolerance"};
+                                "coupled-tolerance", "coupled-grain-size"};
     if (std::any_of(std::begin(bed_groups), std::end(bed_groups), selected)) {
       const auto t0 = std::chrono::steady_clock::now();
       const ac::BedStudy study(opt.quick);  // the one shared settled state
@@ -80,6 +82,7 @@ int main(int argc, char** argv) {
       group("coupled-interval", [&] { return paths{ac::sweep_coupling_interval(opt, study)}; });
       group("coupled-porosity", [&] { return ac::sweep_porosity_map(opt, study); });
       group("coupled-tolerance", [&] { return paths{ac::sweep_darcy_tolerance(opt, study)}; });
+      group("coupled-grain-size", [&] { return paths{ac::sweep_grain_size(opt, study)}; });
     }
   } catch (const std::exception& e) {
     std::cerr << "accuracy_cost: " << e.what() << '\n';
