@@ -287,6 +287,7 @@ private:
   }
 
   double per_width(double v) const { return Dim == 2 ? v / geo_.diameter : v; }
+  static constexpr double packing_stiffness = 1e5;  // N/m, see pack()
 
   System make_system() const {
     Law law = dem::table_5_1_law<Dim>();
@@ -323,8 +324,29 @@ private:
     const auto gsd = geo_.spread > 0.0
                          ? dem::GrainSizeDistribution::uniform(geo_.diameter * (1 - geo_.spread), geo_.diameter * (1 + geo_.spread))
                          : dem::GrainSizeDistribution::monodisperse(geo_.diameter);
+    // Pack with contacts no stiffer than packing_stiffness, then stiffen in decades to the scene's
+    // law. The packer's step budgets are counts of steps; at Table 5.1's 1e8 N/m (dt 3e-8 s)
+    // they left the grains no time to make room while they grew, and dense beds kept overlaps of
+    // up to 4% of d -- stored forces of 1e3 N that shot grains out at 100 m/s when a defect
+    // opened under them. At 1e5 N/m the same budgets cover 30x the time (overlaps ~1e-8 m).
+    const Law law = sys_.law();
+    const double kn = law.normal.kn, ks = law.tangential.ks;
+    auto with_stiffness = [&](double k) {
+      Law l = law;
+      l.normal.kn = std::min(kn, k);
+      l.tangential.ks = std::min(ks, k * ks / kn);
+      sys_.set_law(l);
+      sys_.set_wall_law(l);
+      if (sys_.size() > 0) sys_.set_time_step(sys_.auto_time_step());
+    };
+    with_stiffness(packing_stiffness);
     const dem::PackingReport r = dem::pack_layers(sys_, spec, gsd);
     require(sys_.size() > 0, cfg_.source() + ": the packing placed no grain (check [bed] and [box])");
+    dem::Gravity<Dim> gravity;
+    for (double k = 10.0 * packing_stiffness; k < 10.0 * kn; k *= 10.0) {
+      with_stiffness(k);  // 300 steps per decade: the bed's small overlaps re-balance
+      sys_.run(300, gravity);
+    }
     surface_ = r.surface > 0.0 ? r.surface : r.bed_top;
     sys_.clear_erosion_log();
     sys_.set_time(0.0);
