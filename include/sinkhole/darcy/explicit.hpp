@@ -262,10 +262,10 @@ inline void refuse_step(double dt, double limit, const char* which) {
 /// Eq. B.1 along one row of a uniform Cartesian grid, cells 1 ... m after the pointers' cell 0
 /// (the row's boundary cell, updated elsewhere). Every neighbour has its
 /// own restrict pointer so that the loop vectorises without run-time alias checks; w holds
-/// 1/dx_a^2 and 1/(4 dx_a^2) for a = x, y, z. (In 2D the z pointers are unused.) Compiled twice,
-/// for the x86-64 baseline and for AVX2 (picked at load time, GCC's ifunc; clang 14 cannot clone templates): the 4-wide loop is
-/// 1.3x faster in 3D (2.9e8 -> 3.7e8 cell updates/s on one EPYC core; docs/darcy.md). No FMA
-/// either way, so both give the same bits.
+/// 1/dx_a^2 and 1/(4 dx_a^2) for a = x, y, z. (In 2D the z pointers are unused.) Compiled twice
+/// under GCC, for the x86-64 baseline and for AVX2, picked at load time (ifunc; clang 14 cannot
+/// clone templates): the 4-wide loop is about 1.2x faster in 3D (docs/darcy.md). No FMA either
+/// way, so both give the same bits.
 template <int Dim, bool Source>
 SINKHOLE_DARCY_AVX2_CLONES inline void b1_row_uniform(std::size_t m, const double* __restrict P, const double* __restrict Ps,
                            const double* __restrict Pn, const double* __restrict Pb, const double* __restrict Pt,
