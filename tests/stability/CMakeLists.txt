@@ -19,4 +19,9 @@ if(TARGET sinkhole-run)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:sinkhole-run>
                    ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_scene.toml)
   set_tests_properties(stability_kill_resume PROPERTIES LABELS "stability;no_asan" TIMEOUT 600)
+  # the same on a pipe scene (the Polar grid's head field and the far-field cells)
+  add_test(NAME stability_kill_resume_polar
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:sinkhole-run>
+                   ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_polar_work ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_polar.toml)
+  set_tests_properties(stability_kill_resume_polar PROPERTIES LABELS "stability;no_asan" TIMEOUT 600)
 endif()
