@@ -256,6 +256,12 @@ public:
         const double rs = p_.radius[i] + p_.radius[j];
         if (nl_.separation(p_.position[i], p_.position[j]).squaredNorm() < rs * rs) ++c;
       }
+    if constexpr (Dim == 3)
+      for (std::size_t k = 0; k < nl_.cross_i.size(); ++k) {
+        const std::uint32_t i = nl_.cross_i[k], j = nl_.cross_j[k];
+        const double rs = p_.radius[i] + p_.radius[j];
+        if ((p_.position[i] - nl_.wedge.rotate_point(p_.position[j], -1)).squaredNorm() < rs * rs) ++c;
+      }
     return c;
   }
 
@@ -394,6 +400,87 @@ private:
       if (nl_.periodic) contacts<false, true>(dt_hist);
       else contacts<false, false>(dt_hist);
     }
+    if constexpr (Dim == 3) {
+      if (!nl_.cross_i.empty()) {
+        if (settings_.track_energy) wedge_contacts<true>(dt_hist);
+        else wedge_contacts<false>(dt_hist);
+      }
+    }
+  }
+
+  // Contact kinematics of grain i with a partner j whose centre is at x_i - d (|d|^2 = d2 <
+  // (r_i + r_j)^2), moving with vj, wj. False when both grains are fixed.
+  SINKHOLE_DEM_INLINE bool pair_kinematics(ContactKinematics<Dim>& k, const VecD& d, double d2, double ri, double rj,
+                                           double imi, double imj, const VecD& vi, const VecD& vj, const SpinD& wi,
+                                           const SpinD& wj) const {
+    const double imsum = imi + imj;
+    if (imsum == 0.0) return false;
+    const double rs = ri + rj;
+    const double dist = std::sqrt(d2);
+    if (dist > 0.0) k.n = d * (1.0 / dist);
+    else k.n = VecD::UnitX();
+    k.overlap = rs - dist;
+    if constexpr (Law::uses_effective_radius) k.r_eff = ri * rj / rs;
+    k.m_eff = 1.0 / imsum;
+    k.lever_i = ri;
+    k.lever_j = rj;
+    k.inv_mass_i = imi;
+    k.inv_mass_j = imj;
+    const VecD vrel = (vi - vj) - spin_cross(SpinD(ri * wi + rj * wj), k.n);
+    k.vn = vrel.dot(k.n);
+    k.vt = vrel - k.vn * k.n;
+    if constexpr (Law::has_rolling) k.w_rel = wi - wj;
+    return true;
+  }
+
+  // Pairs across a wedge's rotationally periodic sides (serial, after the coloured loop): grain
+  // i with the image of j turned by -angle (position, velocity and spin turned alike); j gets
+  // the reaction turned back by +angle. A grain with its own image (near the axis) gets both.
+  template <bool Track>
+  void wedge_contacts(double dt) {
+    const Wedge& wg = nl_.wedge;
+    EnergyTally tally;
+    ContactKinematics<Dim> k{};
+    for (std::size_t q = 0; q < nl_.cross_i.size(); ++q) {
+      const std::uint32_t i = nl_.cross_i[q], j = nl_.cross_j[q];
+      History& h = nl_.cross_history[q];
+      const VecD d = p_.position[i] - wg.rotate_point(p_.position[j], -1);
+      const double rs = p_.radius[i] + p_.radius[j];
+      const double d2 = d.squaredNorm();
+      if (d2 >= rs * rs) {
+        if constexpr (Track) tally.dissipated_friction += law_.released_energy(h);
+        h = History{};
+        continue;
+      }
+      if (!pair_kinematics(k, d, d2, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], p_.velocity[i],
+                           wg.rotate_vector(p_.velocity[j], -1), p_.spin[i], wg.rotate_vector(p_.spin[j], -1)))
+        continue;
+      VecD fij;
+      SpinD tii, tjj;
+      ContactDashpot<Dim> dash;
+      law_.template evaluate<Track>(k, h, dt, tally, fij, tii, tjj, dash);
+      p_.force[i] += fij;
+      p_.force[j] -= wg.rotate_vector(fij, 1);
+      p_.torque[i] += tii;
+      p_.torque[j] += wg.rotate_vector(tjj, 1);
+      if constexpr (Track) {
+        dash_f_[i] += dash.force_i;
+        dash_f_[j] -= wg.rotate_vector(dash.force_i, 1);
+        dash_t_[i] += dash.torque_i;
+        dash_t_[j] += wg.rotate_vector(dash.torque_j, 1);
+        slip_f_[i] += dash.slip_force_i;
+        slip_f_[j] -= wg.rotate_vector(dash.slip_force_i, 1);
+        slip_t_[i] += dash.slip_torque_i;
+        slip_t_[j] += wg.rotate_vector(dash.slip_torque_j, 1);
+      }
+    }
+    if constexpr (Track) {
+      ledger_.elastic_normal += tally.elastic_normal;
+      ledger_.elastic_tangential += tally.elastic_tangential;
+      ledger_.elastic_rolling += tally.elastic_rolling;
+      ledger_.dissipated_viscous += tally.dissipated_viscous;
+      ledger_.dissipated_friction += tally.dissipated_friction;
+    }
   }
 
   template <bool Track, bool Periodic>
@@ -483,23 +570,7 @@ private:
           hist[q] = History{};
           continue;
         }
-        const double imsum = imi + im[j];
-        if (imsum == 0.0) continue;
-        const double dist = std::sqrt(d2);
-        if (dist > 0.0) k.n = d * (1.0 / dist);
-        else k.n = VecD::UnitX();
-        k.overlap = rs - dist;
-        if constexpr (Law::uses_effective_radius) k.r_eff = ri * rj / rs;
-        k.m_eff = 1.0 / imsum;
-        k.lever_i = ri;
-        k.lever_j = rj;
-        k.inv_mass_i = imi;
-        k.inv_mass_j = im[j];
-        const SpinD wj = w[j];
-        const VecD vrel = (vi - v[j]) - spin_cross(SpinD(ri * wi + rj * wj), k.n);
-        k.vn = vrel.dot(k.n);
-        k.vt = vrel - k.vn * k.n;
-        if constexpr (Law::has_rolling) k.w_rel = wi - wj;
+        if (!pair_kinematics(k, d, d2, ri, rj, imi, im[j], vi, v[j], wi, w[j])) continue;
         VecD fij;
         SpinD tii, tjj;
         ContactDashpot<Dim> dash;

@@ -8,6 +8,11 @@
 //  3. each grain i lists the grains j > i of its own and the neighbouring cells closer than
 //     r_i + r_j + skin (minimum image across periodic sides) -- each pair once (Newton's 3rd law);
 //  4. the history of a pair that was listed before is carried over by matching grain ids.
+// In a wedge domain (wedge.hpp) step 1 also turns grains that left the sector back into it, and
+// a second list holds the pairs across the rotationally periodic sides: grain cross_i[k] with
+// the image of grain cross_j[k] rotated by minus the wedge angle (found by looking up the image
+// of every grain near the side phi = angle in the cell grid); its history is in cross_i's frame.
+// Histories carried over are turned with their grain's frame when it wraps.
 // Rebuild when the largest displacement since the last build exceeds skin/2 (System does it).
 //
 // Deterministic threading: the cell layers along the vertical axis form slabs; a row of slab s
@@ -27,6 +32,7 @@
 #include "../domain.hpp"
 #include "../particles.hpp"
 #include "../walls/wall_set.hpp"
+#include "wedge.hpp"
 
 namespace sinkhole::dem {
 
@@ -44,6 +50,10 @@ public:
   std::vector<std::uint32_t> wall_offset;
   std::vector<std::uint32_t> wall_index;
   std::vector<History> wall_history;
+  // Wedge pairs: grain cross_i[k] (real) with the image of cross_j[k] rotated by -angle (serial).
+  std::vector<std::uint32_t> cross_i, cross_j;
+  std::vector<History> cross_history;
+  Wedge wedge{};
   // Slabs for the coloured parallel loop: grains [slab_start[s], slab_start[s+1]).
   std::vector<std::uint32_t> slab_start;
   int colours = 2;
@@ -65,7 +75,8 @@ public:
     return offset.capacity() * 4 + neighbor.capacity() * 4 + history.capacity() * sizeof(History) +
            wall_offset.capacity() * 4 + wall_index.capacity() * 4 +
            wall_history.capacity() * sizeof(History) + slab_start.capacity() * 4 +
-           reference_position.capacity() * sizeof(VecD) + cell_start_.capacity() * 4;
+           reference_position.capacity() * sizeof(VecD) + cell_start_.capacity() * 4 +
+           (cross_i.capacity() + cross_j.capacity()) * 4 + cross_history.capacity() * sizeof(History);
   }
 
   /// Minimum-image separation x_i - x_j.
@@ -94,6 +105,12 @@ public:
     old_wall_offset_.swap(wall_offset);
     old_wall_index_.swap(wall_index);
     old_wall_history_.swap(wall_history);
+    old_cross_i_.swap(cross_i);
+    old_cross_j_.swap(cross_j);
+    old_cross_history_.swap(cross_history);
+    cross_i.clear();
+    cross_j.clear();
+    cross_history.clear();
     const bool had_old = old_offset_.size() == old_ids_.size() + 1 && !old_ids_.empty();
 
     // 1. periodic wrap
@@ -110,6 +127,8 @@ public:
             x -= period[k] * std::floor((x - domain.lo[k]) * inv_period[k]);
             if (x >= domain.hi[k]) x = domain.lo[k];  // rounding at the upper side
           }
+    wedge = domain.wedge;
+    if constexpr (Dim == 3) wrap_into_wedge(p);
 
     // 2. grid
     double r_max = 0.0;
@@ -172,6 +191,7 @@ public:
     if (had_old) {
       old_index_of_id_.assign(p.id_bound(), absent);
       for (std::size_t i = 0; i < old_ids_.size(); ++i) old_index_of_id_[old_ids_[i]] = static_cast<std::uint32_t>(i);
+      if (wedge.active()) index_old_cross();
     }
 
     // 4. pairs
@@ -194,7 +214,9 @@ public:
           const double rc = ri + p.radius[j];
           if (d.squaredNorm() < rc * rc) {
             neighbor.push_back(j);
-            history.push_back(had_old ? old_pair_history(p.id[i], p.id[j]) : History{});
+            history.push_back(!had_old ? History{}
+                              : wedge.active() ? carried_history(p.id[i], p.id[j], 0)
+                                               : old_pair_history(p.id[i], p.id[j]));
           }
         }
       });
@@ -211,10 +233,17 @@ public:
         const double s = walls[w].gap(p.position[i], nrm);
         if (s < p.radius[i] + skin_) {
           wall_index.push_back(static_cast<std::uint32_t>(w));
-          wall_history.push_back(had_old ? old_wall_history(p.id[i], static_cast<std::uint32_t>(w)) : History{});
+          History h = had_old ? old_wall_history(p.id[i], static_cast<std::uint32_t>(w)) : History{};
+          if (wedge.active()) rotate_history(h, wedge, wrap_of(p.id[i]));
+          wall_history.push_back(h);
         }
       }
       wall_offset[i + 1] = static_cast<std::uint32_t>(wall_index.size());
+    }
+
+    // 5b. pairs across the wedge's sides
+    if constexpr (Dim == 3) {
+      if (wedge.active()) build_cross_pairs(p, r_max, had_old);
     }
 
     // 6. slabs along the vertical (slowest) axis
@@ -259,6 +288,14 @@ public:
     return out;
   }
 
+  /// The wedge pairs as (real id, imaged id), sorted; for tests.
+  std::vector<std::pair<GrainId, GrainId>> cross_id_pairs(const Particles<Dim>& p) const {
+    std::vector<std::pair<GrainId, GrainId>> out;
+    for (std::size_t k = 0; k < cross_i.size(); ++k) out.emplace_back(p.id[cross_i[k]], p.id[cross_j[k]]);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
 private:
   double skin_ = 0.0;
   std::size_t builds_ = 0;
@@ -269,6 +306,101 @@ private:
   std::vector<GrainId> old_ids_, built_ids_;
   std::vector<std::uint32_t> old_offset_, old_neighbor_, old_wall_offset_, old_wall_index_, old_index_of_id_;
   std::vector<History> old_history_, old_wall_history_;
+  std::vector<std::uint32_t> old_cross_i_, old_cross_j_;
+  std::vector<History> old_cross_history_;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> old_cross_key_;  // (real id, imaged id) -> k
+  std::vector<std::int8_t> wrap_by_id_;  // wedge angles each grain was turned by at this build
+
+  int wrap_of(GrainId id) const { return id < wrap_by_id_.size() ? wrap_by_id_[id] : 0; }
+
+  // Turns the grains that left the wedge back into it (position, velocity, spin).
+  void wrap_into_wedge(Particles<Dim>& p) {
+    wrap_by_id_.assign(wedge.active() ? p.id_bound() : 0, 0);
+    if (!wedge.active()) return;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const int k = wedge.sector(p.position[i]);
+      if (k == 0) continue;
+      p.position[i] = wedge.rotate_point(p.position[i], -k);
+      p.velocity[i] = wedge.rotate_vector(p.velocity[i], -k);
+      p.spin[i] = wedge.rotate_vector(p.spin[i], -k);
+      if (wedge.sector(p.position[i]) != 0) {  // rounding at a side: put it on the side phi = 0
+        const Vec<3> u = p.position[i] - Vec<3>{wedge.axis_x, wedge.axis_y, 0.0};
+        p.position[i] = Vec<3>{wedge.axis_x + std::hypot(u[0], u[1]), wedge.axis_y, p.position[i][2]};
+      }
+      wrap_by_id_[p.id[i]] = static_cast<std::int8_t>(-k);
+    }
+  }
+
+  void index_old_cross() {
+    old_cross_key_.clear();
+    for (std::size_t k = 0; k < old_cross_i_.size(); ++k)
+      old_cross_key_.emplace_back(pair_key(old_ids_[old_cross_i_[k]], old_ids_[old_cross_j_[k]]),
+                                  static_cast<std::uint32_t>(k));
+    std::sort(old_cross_key_.begin(), old_cross_key_.end());
+  }
+  static std::uint64_t pair_key(GrainId a, GrainId b) { return (static_cast<std::uint64_t>(a) << 32) | b; }
+
+  // The history of the contact between grain x and the image of grain y rotated by s wedge
+  // angles (s = 0: the grain itself), in x's frame. The same contact was listed at the last
+  // build with the relation s + wrap(y) - wrap(x) (both grains may have been turned since):
+  // 0 as an ordinary pair, -1 as a wedge pair (x real), +1 as a wedge pair (y real; its history
+  // was in y's frame, which is x's turned by one wedge angle, and of the opposite sign).
+  History carried_history(GrainId x, GrainId y, int s) const {
+    const int was = s + wrap_of(y) - wrap_of(x);
+    History h{};
+    if (was == 0) {
+      h = old_pair_history(x, y);
+    } else if (was == -1 || was == 1) {
+      const std::uint64_t key = was == -1 ? pair_key(x, y) : pair_key(y, x);
+      auto it = std::lower_bound(old_cross_key_.begin(), old_cross_key_.end(), std::make_pair(key, std::uint32_t{0}));
+      if (it == old_cross_key_.end() || it->first != key) return History{};
+      h = old_cross_history_[it->second];
+      if (was == 1) {
+        rotate_history(h, wedge, 1);
+        if constexpr (requires(History& v) { v.flip(); }) h.flip();
+      }
+    } else {
+      return History{};
+    }
+    rotate_history(h, wedge, wrap_of(x));
+    return h;
+  }
+
+  // Every grain near the side phi = angle: its image turned by -angle lies across the side
+  // phi = 0; the grains of the cells around the image that touch it form the wedge pairs.
+  void build_cross_pairs(const Particles<Dim>& p, double r_max, bool had_old) {
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const VecD& xj = p.position[j];
+      const double reach = p.radius[j] + r_max + skin_;
+      if (wedge.side_distance(xj, 1) >= reach) continue;
+      const VecD y = wedge.rotate_point(xj, -1);
+      const std::array<int, Dim> cy = coords(cell_index(y));
+      for_each_neighbor_cell(cy, [&](std::size_t c) {
+        for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) {
+          const double rc = p.radius[i] + p.radius[j] + skin_;
+          if ((p.position[i] - y).squaredNorm() < rc * rc) {
+            cross_i.push_back(i);
+            cross_j.push_back(static_cast<std::uint32_t>(j));
+          }
+        }
+      });
+    }
+    // a deterministic order: by real grain, then imaged grain
+    std::vector<std::uint32_t> ord(cross_i.size());
+    for (std::size_t k = 0; k < ord.size(); ++k) ord[k] = static_cast<std::uint32_t>(k);
+    std::sort(ord.begin(), ord.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return cross_i[a] != cross_i[b] ? cross_i[a] < cross_i[b] : cross_j[a] < cross_j[b];
+    });
+    std::vector<std::uint32_t> ci(ord.size()), cj(ord.size());
+    cross_history.resize(ord.size());
+    for (std::size_t k = 0; k < ord.size(); ++k) {
+      ci[k] = cross_i[ord[k]];
+      cj[k] = cross_j[ord[k]];
+      cross_history[k] = had_old ? carried_history(p.id[ci[k]], p.id[cj[k]], -1) : History{};
+    }
+    cross_i.swap(ci);
+    cross_j.swap(cj);
+  }
 
   std::uint32_t cell_index(const VecD& x) const {
     std::size_t idx = 0;
