@@ -8,6 +8,7 @@ scene::RunSummary run_wet_3d(const scene::Config&, const std::string&, scene::Ru
 scene::RunSummary run_supply_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_level_2d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_pipe_polar_2d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_axisym_3d(const scene::Config&, const std::string&, scene::RunOptions);
 
 const std::vector<Kind>& kinds() {
   static const std::vector<Kind> k{
@@ -17,6 +18,7 @@ const std::vector<Kind>& kinds() {
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_supply_3d},
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_level_2d},
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_pipe_polar_2d, "polar"},
+      {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_axisym_3d, "axisymmetric"},
   };
   return k;
 }

@@ -8,7 +8,8 @@
 // each lost grain is re-inserted individually (optionally batched every `every_steps` steps) into
 // the insertion box [lo, hi] (the top of the model), at the first candidate point of a fixed
 // Halton sequence (bases 2, 3, 5) where it overlaps no grain and no wall by more than
-// `max_overlap` * radius (default 0: no overlap). Deterministic: the same run gives the same
+// `max_overlap` * radius (default 0: no overlap; in a wedge domain its images across the sides
+// count too). Deterministic: the same run gives the same
 // insertions. A grain that finds no free point in `attempts` candidates waits for a later step
 // (pending()); nothing is lost. Inserted at rest (velocity `initial_velocity`, default 0).
 //
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "../core/error.hpp"
+#include "neighbor/wedge.hpp"
 #include "particles.hpp"
 
 namespace sinkhole::dem {
@@ -165,6 +167,15 @@ private:
       for (std::size_t j = 0; j < p.size() && ok; ++j) {
         const double rs = r + p.radius[j] - tol;
         if ((p.position[j] - x).squaredNorm() < rs * rs) ok = false;
+      }
+      if constexpr (Dim == 3) {  // a wedge: the images across its rotationally periodic sides too
+        const Wedge& wg = s.domain().wedge;
+        if (wg.active())
+          for (std::size_t j = 0; j < p.size() && ok; ++j) {
+            const double rs = r + p.radius[j] - tol;
+            for (int sh : {-1, 1})
+              if ((wg.rotate_point(p.position[j], sh) - x).squaredNorm() < rs * rs) ok = false;
+          }
       }
       for (std::size_t w = 0; w < walls.size() && ok; ++w) {
         Vec<Dim> nrm;

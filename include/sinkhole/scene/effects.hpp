@@ -81,6 +81,11 @@ struct Walls {
         defect_wall = 0;
         return;
       }
+      if (g.wedge) {  // the floor and the two outer walls; x = 0 and y = 0 are the periodic sides
+        defect_wall = sys.add_wall(dem::Wall<Dim>::plane(g.lo, Vec<Dim>::Unit(up)));
+        for (int a = 0; a < up; ++a) sys.add_wall(dem::Wall<Dim>::plane(g.hi, -Vec<Dim>::Unit(a)));
+        return;
+      }
       const std::size_t first = sys.walls().add_box(g.lo, g.hi, true);
       defect_wall = g.place == DefectPlace::side ? first : first + 2 * static_cast<std::size_t>(up);
       if (g.has_pipe()) {  // closed while packing (the packing fills only the space outside it)
@@ -120,10 +125,10 @@ struct DarcyFlow {
   template <int Dim, class Coord>
   class State {
     static_assert(Coord::space_dim == Dim, "DarcyFlow: the grid's coordinates are for another dimension");
-    static_assert(std::is_same_v<Coord, Cartesian<Dim>> || std::is_same_v<Coord, Polar>,
-                  "DarcyFlow: scenes build Cartesian grids over the bed or (2D pipe scenes) the Polar grid around "
-                  "the pipe; for Axisymmetric grids build the darcy::Flow and coupling::DarcyCoupling directly");
     static constexpr bool polar = std::is_same_v<Coord, Polar>;
+    static constexpr bool axisymmetric = std::is_same_v<Coord, Axisymmetric>;
+    static_assert(std::is_same_v<Coord, Cartesian<Dim>> || polar || axisymmetric, "DarcyFlow: an unknown grid");
+    static constexpr const char* grid_key = polar ? "polar" : axisymmetric ? "axisymmetric" : "cartesian";
 
   public:
     using Flow = darcy::Flow<Coord>;
@@ -140,12 +145,14 @@ struct DarcyFlow {
       const auto& g = ctx.geometry;
       const auto& c = ctx.config;
       const double d = g.diameter;
-      require(c.text("darcy.grid") == (polar ? "polar" : "cartesian"),
-              c.where("darcy.grid") + ": this scene type builds a " + (polar ? "Polar" : "Cartesian") + " grid");
+      require(c.text("darcy.grid") == grid_key, c.where("darcy.grid") + ": this scene type builds a " + grid_key + " grid");
+      require(axisymmetric || !g.wedge, c.where("box.wedge") + ": a wedge scene's water is on the axisymmetric grid "
+                                                              "(darcy.grid = \"axisymmetric\")");
       double h = c.si("darcy.cell_size");
       if (h <= 0.0) h = g.place == DefectPlace::none ? 2.0 * d : std::min(2.0 * d, g.defect.size / 3.0);
       double surface = ctx.surface;  // the fluid domain's sand surface (datum: the floor)
       if constexpr (polar) surface = build_polar(ctx, h);
+      else if constexpr (axisymmetric) build_axisymmetric(ctx, h);
       else build_cartesian(ctx, h);
       const double level0 = surface + g.water_depth;  // free surface
       level_ = level0;
@@ -159,8 +166,12 @@ struct DarcyFlow {
       const double n0 = Dim == 2 ? coupling::porosity_3d_from_2d(g.porosity) : g.porosity;
       s.law = darcy::PorosityLaw{c.si("water.conductivity"), n0};
       s.law.validate();
-      if constexpr (!polar)
+      if constexpr (axisymmetric) {
+        s.porosity.wedge_angle = g.wedge ? 0.5 * constants::pi : 2.0 * constants::pi;
+        s.porosity.wedge_mid_azimuth = g.wedge ? 0.25 * constants::pi : 0.0;
+      } else if constexpr (!polar) {
         for (int a = 0; a < Dim - 1; ++a) s.porosity.periodic[a] = g.periodic;
+      }
       s.far_field = far_field_;
       const std::string map = c.text("darcy.porosity_map");
       s.porosity.method = map == "subsampled" ? coupling::PorosityMethod::subsampled
@@ -283,6 +294,41 @@ struct DarcyFlow {
         (void)ctx;
         (void)h;
         return 0.0;
+      }
+    }
+
+    // The axisymmetric (r, z) grid of Sec. 4.3.5 about the vertical axis through a circular floor
+    // orifice: r from the axis to box.width in a wedge scene (the quarter box's inscribed
+    // quadrant; its corners beyond lie outside the fluid domain and feel buoyancy only), else to
+    // the nearest side wall; z from the floor to the sand surface. In r, uniform cells of about h
+    // over the orifice (an edge exactly at its rim) growing by 6% per cell outwards. Head on top,
+    // the orifice's faces at the elevation head, the outer cylinder and the rest of the floor
+    // impermeable.
+    template <class Ctx>
+    void build_axisymmetric(Ctx& ctx, double h) {
+      const auto& g = ctx.geometry;
+      const auto& c = ctx.config;
+      if constexpr (Dim == 3) {
+        require(g.place == DefectPlace::floor && g.defect.shape == dem::DefectShape::circle,
+                c.where("darcy.grid") + ": the axisymmetric grid needs a circular floor orifice (defect.kind = \"floor\", "
+                                        "defect.shape = \"circle\")");
+        require(!g.has_inlet(), c.where("water.inlet_head") + ": an axisymmetric scene has no floor inlet");
+        const double a = 0.5 * g.defect.size;
+        double r_out = std::min(g.hi[0] - g.defect_centre[0], g.hi[1] - g.defect_centre[1]);
+        if (!g.wedge) r_out = std::min({r_out, g.defect_centre[0] - g.lo[0], g.defect_centre[1] - g.lo[1]});
+        require(r_out > a + h, c.where("darcy.cell_size") + ": the grid needs at least one cell between the orifice's rim "
+                                                          "and the outer wall");
+        const int nz = std::max(2, static_cast<int>(std::lround(ctx.surface / h)));
+        darcy::Grid<Coord> grid(Axisymmetric(Vec<2>(g.defect_centre[0], g.defect_centre[1])),
+                                {darcy::refined_edges(0.0, r_out, 0.0, a, h, 1.06), darcy::uniform_edges(0.0, ctx.surface, nz)});
+        flow_ = std::make_unique<Flow>(std::move(grid));
+        top_ = flow_->boundary().add_head("water", darcy::Side{1, true}, 0.0);
+        defect_ = flow_->boundary().add_defect("defect", darcy::Side{1, false}, [&](const Vec<Dim>& x) {
+          return std::hypot(x[0] - g.defect_centre[0], x[1] - g.defect_centre[1]) < a;
+        });
+      } else {
+        (void)ctx;
+        (void)h;
       }
     }
 

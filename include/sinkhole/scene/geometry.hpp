@@ -22,6 +22,8 @@ struct SceneGeometry {
   static constexpr int up = Dim - 1;
   VecD lo = VecD::Zero(), hi = VecD::Zero();  // the container
   bool periodic = false;
+  bool wedge = false;                         // 3D: the quarter x, y >= 0 of a 2 width square box,
+                                              // its sides x = 0, y = 0 rotationally periodic
   double bed_height = 0, diameter = 0, spread = 0, density = 0, porosity = 0;
   DefectPlace place = DefectPlace::none;
   dem::Defect defect{};
@@ -34,12 +36,14 @@ struct SceneGeometry {
   double inlet_head = 0, inlet_rate = 0, inlet_size = 0;
 
   double extent(int a) const { return hi[a] - lo[a]; }
-  /// Plan area of the box (2D: its width, m^2 per m).
+  /// Plan area of the container (2D: its width, m^2 per m; a wedge: the whole square box).
   double plan_area() const {
-    double a = 1.0;
+    double a = wedge ? 4.0 : 1.0;
     for (int k = 0; k < up; ++k) a *= extent(k);
     return a;
   }
+  /// What the simulated grains stand for: 4 quarters in a wedge scene, else 1.
+  double copies() const { return wedge ? 4.0 : 1.0; }
   bool has_inlet() const { return inlet_head != 0.0 || inlet_rate != 0.0; }
   bool has_pipe() const { return pipe_radius > 0.0; }
   /// Horizontal distance of x from the defect's axis (floor) or from its wall (side, x).
@@ -61,6 +65,12 @@ SceneGeometry<Dim> read_geometry(const Config& c) {
   if constexpr (Dim == 3) g.hi[1] = D;
   g.hi[up] = H;
   g.periodic = c.flag("box.periodic");
+  g.wedge = c.flag("box.wedge");
+  if (g.wedge) {
+    require(Dim == 3, c.where("box.wedge") + ": a rotationally periodic wedge is a 3D scene");
+    require(!g.periodic, c.where("box.wedge") + ": a wedge scene cannot also be periodic (box.periodic)");
+    require(std::abs(W - D) <= 1e-9 * W, c.where("box.depth") + ": a wedge scene's quarter box is square (box.depth = box.width)");
+  }
   g.bed_height = c.si("bed.height");
   g.diameter = c.si("bed.diameter");
   g.spread = c.number("bed.spread");
@@ -102,6 +112,9 @@ SceneGeometry<Dim> read_geometry(const Config& c) {
             : kind == "pipe" ? DefectPlace::pipe
                              : DefectPlace::none;
   if (g.place == DefectPlace::pipe) require(g.has_pipe(), c.where("defect.kind") + ": a pipe defect needs a pipe (pipe.radius > 0)");
+  if (g.wedge)
+    require(g.place != DefectPlace::side && g.place != DefectPlace::pipe && !g.has_pipe(),
+            c.where("box.wedge") + ": a wedge scene is axisymmetric: its defect is a floor orifice on the axis, no pipe");
   if (g.place != DefectPlace::none) {
     const double size = c.si("defect.size");
     require(size > 0.0, c.where("defect.size") + ": an open defect needs a size > 0");
@@ -112,7 +125,12 @@ SceneGeometry<Dim> read_geometry(const Config& c) {
     g.defect = dem::Defect{shape == "slot" ? dem::DefectShape::slot
                                            : shape == "square" ? dem::DefectShape::square : dem::DefectShape::circle,
                            size};
-    if (g.place == DefectPlace::floor) {
+    if (g.place == DefectPlace::floor && g.wedge) {  // on the wedge's axis, the box's corner (0, 0)
+      require(c.si("defect.offset") == 0.0, c.where("defect.offset") + ": a wedge scene's orifice lies on its axis");
+      require(shape == "circle", c.where("defect.shape") + ": a wedge scene's orifice is a circle about its axis");
+      require(0.5 * size < std::min(W, D), c.where("defect.size") + ": the orifice's radius must be smaller than box.width");
+      g.defect_elevation = 0.0;
+    } else if (g.place == DefectPlace::floor) {
       for (int k = 0; k < up; ++k) g.defect_centre[k] = 0.5 * (g.lo[k] + g.hi[k]);
       g.defect_centre[0] += c.si("defect.offset");
       for (int k = 0; k < up; ++k)

@@ -33,6 +33,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "../io/checkpoint.hpp"
@@ -317,9 +318,10 @@ private:
     if constexpr (SceneT::has_darcy) {
       const auto& flow = s.template effect<DarcyFlowOf<SceneT>>().flow();
       const auto& g = flow.grid();
+      constexpr int grid_dim = std::decay_t<decltype(g)>::dim;  // native axes (Axisymmetric: r, z)
       std::vector<double> nodes[3];
-      for (int a = 0; a < Dim; ++a) nodes[a] = g.edges(a);
-      if constexpr (Dim == 2) nodes[2] = {0.0};
+      for (int a = 0; a < grid_dim; ++a) nodes[a] = g.edges(a);
+      if constexpr (grid_dim == 2) nodes[2] = {0.0};
       const auto q = flow.cell_velocity();
       std::vector<double> qc[3];
       for (int a = 0; a < 3; ++a) qc[a].resize(q.size(), 0.0);

@@ -286,7 +286,9 @@ private:
     return c;
   }
 
-  double per_width(double v) const { return Dim == 2 ? v / geo_.diameter : v; }
+  // Volumes as reported: 2D per metre of slot (disks stand in a slab one diameter thick), a
+  // wedge scene for the whole box it stands for.
+  double per_width(double v) const { return Dim == 2 ? v / geo_.diameter : v * geo_.copies(); }
   static constexpr double packing_stiffness = 1e5;  // N/m, see pack()
 
   System make_system() const {
@@ -309,6 +311,7 @@ private:
       hi[up] = 2.0 * geo_.hi[up];
       domain = dem::Domain<Dim>::box(lo, hi, per);
     }
+    if (geo_.wedge) domain = dem::Domain<Dim>::wedge_about(0.5 * constants::pi, geo_.lo[0], geo_.lo[1]);
     return System(law, law, domain, s);
   }
 

@@ -61,6 +61,7 @@ inline Schema scene_schema() {
   s.push_back(quantity_key("box.depth", dims::length, "0 m", "container extent along y (3D; required > 0 there)", 0, inf));
   s.push_back(quantity_key("box.height", dims::length, "", "container height (vertical)", 0, inf, false));
   s.push_back(bool_key("box.periodic", "false", "horizontal sides periodic (no side walls, no wall friction)"));
+  s.push_back(bool_key("box.wedge", "false", "3D: simulate the quarter x, y >= 0 of a square box 2 x box.width wide, its sides x = 0 and y = 0 rotationally periodic about the vertical axis through (0, 0) (a 90 deg wedge; the floor orifice on that axis); rates are for the whole box"));
   // ---- bed ----
   s.push_back(quantity_key("bed.height", dims::length, "", "bed top above the floor (packing target)", 0, inf, false));
   s.push_back(quantity_key("bed.diameter", dims::length, "", "grain diameter (mean of the uniform spread)", 0, inf, false));
@@ -95,8 +96,8 @@ inline Schema scene_schema() {
   s.push_back(quantity_key("water.inlet_head_rate", dims::velocity, "0 m/s", "rise of the inlet head per second"));
   s.push_back(quantity_key("water.inlet_size", dims::length, "0 m", "inlet width (2D) or side (3D) centred in the floor; 0 = the whole floor", 0, inf));
   // ---- darcy ----
-  s.push_back(text_key("darcy.grid", "cartesian", {"cartesian", "polar"},
-                       "the grid's coordinates: Cartesian cells over the bed, or (2D pipe scenes) the Polar grid around the pipe (Eq. 7.14)"));
+  s.push_back(text_key("darcy.grid", "cartesian", {"cartesian", "polar", "axisymmetric"},
+                       "the grid's coordinates: Cartesian cells over the bed, (2D pipe scenes) the Polar grid around the pipe (Eq. 7.14), or (3D, a circular floor orifice) the axisymmetric (r, z) grid about the orifice's axis, r up to box.width in a wedge scene (else half the box)"));
   s.push_back(quantity_key("darcy.cell_size", dims::length, "0 m", "grid cell size (Polar: at the pipe surface, growing 6% per cell outwards); 0 = min(2 d, defect / 3) (preset)", 0, inf));
   s.push_back(quantity_key("darcy.outer_radius", dims::length, "0 m", "Polar: outer radius of the fluid domain (its arc carries the head of the sand surface); 0 = the bed surface. Cells outside the DEM bed keep the packed porosity", 0, inf));
   s.push_back(quantity_key("darcy.interval", dims::time, "0.01 s", "coupling interval (Appendix B: 0.01 s) (preset)", 0, inf, false));
