@@ -231,6 +231,18 @@ public:
           push_history(wh, nl.wall_history[k]);
         }
     w.write(wa); w.write(wb); w.write(wh);
+    if (geo_.wedge) {  // pairs across the wedge's sides (real grain, imaged grain)
+      std::vector<std::uint32_t> ca, cb;
+      std::vector<double> ch;
+      if constexpr (Dim == 3)
+        for (std::size_t k = 0; k < nl.cross_i.size(); ++k)
+          if (!is_zero(nl.cross_history[k])) {
+            ca.push_back(p.id[nl.cross_i[k]]);
+            cb.push_back(p.id[nl.cross_j[k]]);
+            push_history(ch, nl.cross_history[k]);
+          }
+      w.write(ca); w.write(cb); w.write(ch);
+    }
     w.section("counters");
     w.write(eroded_base_ + sys_.eroded_volume());
     w.write(grains_lost());
@@ -415,6 +427,40 @@ private:
     return h;
   }
 
+  // Rebuilds and puts the saved contact histories onto the fresh lists (the next step's forced
+  // rebuild carries them by id).
+  void restore_histories(const std::vector<std::uint32_t>& pa, const std::vector<std::uint32_t>& pb,
+                         const std::vector<double>& ph, const std::vector<std::uint32_t>& wa,
+                         const std::vector<std::uint32_t>& wb, const std::vector<double>& wh) {
+    sys_.rebuild();
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> pairs, walls;
+    for (std::size_t k = 0; k < pa.size(); ++k) pairs[{std::min(pa[k], pb[k]), std::max(pa[k], pb[k])}] = k;
+    for (std::size_t k = 0; k < wa.size(); ++k) walls[{wa[k], wb[k]}] = k;
+    auto& nl = sys_.neighbor_list_for_restore();
+    const auto& pp = sys_.particles();
+    std::size_t found = 0;
+    for (std::size_t i = 0; i + 1 < nl.offset.size(); ++i) {
+      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+        const std::uint32_t a = pp.id[i], b = pp.id[nl.neighbor[k]];
+        auto it = pairs.find({std::min(a, b), std::max(a, b)});
+        if (it == pairs.end()) continue;
+        History h = pop_history(ph, it->second);
+        if (pa[it->second] != a) h.flip();  // saved from the other grain's row
+        nl.history[k] = h;
+        ++found;
+      }
+      for (std::uint32_t k = nl.wall_offset[i]; k < nl.wall_offset[i + 1]; ++k) {
+        auto it = walls.find({pp.id[i], nl.wall_index[k]});
+        if (it != walls.end()) {
+          nl.wall_history[k] = pop_history(wh, it->second);
+          ++found;
+        }
+      }
+    }
+    require(found == pa.size() + wa.size(), "checkpoint: " + std::to_string(pa.size() + wa.size() - found) +
+                                                " contact histories found no pair after the rebuild");
+  }
+
   void load_core(io::ArchiveReader& in) {
     in.section("scene");
     const auto d = in.read<std::int32_t>("the dimension");
@@ -451,40 +497,30 @@ private:
     std::vector<double> ph, wh;
     in.read(pa, "contact pairs"); in.read(pb, "contact pairs"); in.read(ph, "contact histories");
     in.read(wa, "wall contacts"); in.read(wb, "wall contacts"); in.read(wh, "wall histories");
+    std::vector<std::uint32_t> ca, cb;
+    std::vector<double> ch;
+    if (geo_.wedge) {
+      in.read(ca, "wedge pairs"); in.read(cb, "wedge pairs"); in.read(ch, "wedge histories");
+    }
     require(pa.size() == pb.size() && ph.size() == pa.size() * history_doubles && wa.size() == wb.size() &&
-                wh.size() == wa.size() * history_doubles,
+                wh.size() == wa.size() * history_doubles && ca.size() == cb.size() && ch.size() == ca.size() * history_doubles,
             "checkpoint: contact arrays of different sizes");
     sys_.structure_changed();
     sys_.set_time(t);
     sys_.set_time_step(dt);
-    sys_.rebuild();
-    // contact histories onto the fresh lists (the next step's forced rebuild carries them by id)
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> pairs, walls;
-    for (std::size_t k = 0; k < pa.size(); ++k) pairs[{std::min(pa[k], pb[k]), std::max(pa[k], pb[k])}] = k;
-    for (std::size_t k = 0; k < wa.size(); ++k) walls[{wa[k], wb[k]}] = k;
-    auto& nl = sys_.neighbor_list_for_restore();
-    const auto& pp = sys_.particles();
-    std::size_t found = 0;
-    for (std::size_t i = 0; i + 1 < nl.offset.size(); ++i) {
-      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t a = pp.id[i], b = pp.id[nl.neighbor[k]];
-        auto it = pairs.find({std::min(a, b), std::max(a, b)});
-        if (it == pairs.end()) continue;
-        History h = pop_history(ph, it->second);
-        if (pa[it->second] != a) h.flip();  // saved from the other grain's row
-        nl.history[k] = h;
-        ++found;
-      }
-      for (std::uint32_t k = nl.wall_offset[i]; k < nl.wall_offset[i + 1]; ++k) {
-        auto it = walls.find({pp.id[i], nl.wall_index[k]});
-        if (it != walls.end()) {
-          nl.wall_history[k] = pop_history(wh, it->second);
-          ++found;
-        }
-      }
+    if (geo_.wedge) {
+      // the saved lists as the last build's: the rebuild wraps grains that left the wedge and turns
+      // their histories as the uninterrupted run's next build would
+      using Saved = typename dem::NeighborList<Dim, History>::SavedContact;
+      std::vector<Saved> sp, sc, sw;
+      for (std::size_t k = 0; k < pa.size(); ++k) sp.push_back({pa[k], pb[k], pop_history(ph, k)});
+      for (std::size_t k = 0; k < ca.size(); ++k) sc.push_back({ca[k], cb[k], pop_history(ch, k)});
+      for (std::size_t k = 0; k < wa.size(); ++k) sw.push_back({wa[k], wb[k], pop_history(wh, k)});
+      sys_.neighbor_list_for_restore().seed(sys_.particles(), sp, sc, sw);
+      sys_.rebuild();
+    } else {
+      restore_histories(pa, pb, ph, wa, wb, wh);
     }
-    require(found == pa.size() + wa.size(), "checkpoint: " + std::to_string(pa.size() + wa.size() - found) +
-                                                " contact histories found no pair after the rebuild");
     sys_.structure_changed();
     in.section("counters");
     in.read(eroded_base_, "the eroded volume");

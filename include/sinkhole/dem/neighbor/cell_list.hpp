@@ -288,6 +288,63 @@ public:
     return out;
   }
 
+  /// A contact history saved by grain ids (a checkpoint's): grain a with grain b (a wedge pair:
+  /// with b's image), the history in a's frame; or grain a with wall `b`.
+  struct SavedContact {
+    GrainId a;
+    std::uint32_t b;
+    History h;
+  };
+  /// Makes the saved contacts the lists the next build carries histories over from, as if they
+  /// had been built with the grains as they are now in `p` (restoring a checkpoint: the build
+  /// then wraps and turns exactly as it would have in the uninterrupted run). Ids not present
+  /// are ignored.
+  void seed(const Particles<Dim>& p, const std::vector<SavedContact>& pairs, const std::vector<SavedContact>& cross,
+            const std::vector<SavedContact>& walls) {
+    const std::size_t n = p.size();
+    built_ids_ = p.id;
+    std::vector<std::uint32_t> index(p.id_bound(), absent);
+    for (std::size_t i = 0; i < n; ++i) index[p.id[i]] = static_cast<std::uint32_t>(i);
+    auto at = [&](GrainId id) { return id < index.size() ? index[id] : absent; };
+    // rows by the smaller index, as build() lists them (the history then in that grain's frame)
+    std::vector<std::vector<std::pair<std::uint32_t, History>>> rows(n), wall_rows(n);
+    for (const auto& c : pairs) {
+      std::uint32_t i = at(c.a), j = at(c.b);
+      if (i == absent || j == absent) continue;
+      History h = c.h;
+      if (i > j) {
+        std::swap(i, j);
+        if constexpr (requires(History& v) { v.flip(); }) h.flip();
+      }
+      rows[i].emplace_back(j, h);
+    }
+    for (const auto& c : walls)
+      if (at(c.a) != absent) wall_rows[at(c.a)].emplace_back(c.b, c.h);
+    auto fill = [&](const auto& r, std::vector<std::uint32_t>& off, std::vector<std::uint32_t>& idx, std::vector<History>& hist) {
+      off.assign(n + 1, 0);
+      idx.clear();
+      hist.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        for (const auto& [j, h] : r[i]) {
+          idx.push_back(j);
+          hist.push_back(h);
+        }
+        off[i + 1] = static_cast<std::uint32_t>(idx.size());
+      }
+    };
+    fill(rows, offset, neighbor, history);
+    fill(wall_rows, wall_offset, wall_index, wall_history);
+    cross_i.clear();
+    cross_j.clear();
+    cross_history.clear();
+    for (const auto& c : cross)
+      if (at(c.a) != absent && at(c.b) != absent) {
+        cross_i.push_back(at(c.a));
+        cross_j.push_back(at(c.b));
+        cross_history.push_back(c.h);
+      }
+  }
+
   /// The wedge pairs as (real id, imaged id), sorted; for tests.
   std::vector<std::pair<GrainId, GrainId>> cross_id_pairs(const Particles<Dim>& p) const {
     std::vector<std::pair<GrainId, GrainId>> out;
