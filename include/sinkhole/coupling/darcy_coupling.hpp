@@ -25,7 +25,12 @@
 // Between exchanges the fluid fields are frozen; the per-grain force is evaluated in add_force at
 // every DEM step from the grain's current cell and velocity (so reordering by the neighbour list
 // does not matter): buoyancy (Eq. 5.2, when the grain's centre is below the free surface) + drag
-// (the closure, closures.hpp). A grain whose centre is outside the grid feels buoyancy only.
+// (the closure, closures.hpp). A grain whose centre is outside the grid, or in a fixed cell (a
+// drained region: the pipe's interior on a Cartesian grid), feels buoyancy only.
+// Cells cut by a solid (Settings::excluded) measure their porosity over the part outside it;
+// sealed / open cells (Settings::sealed, ::open) override the porosity law's conductivity after
+// step 2; Q_w (ExchangeReport::defect_flow) is the outflow through the defect patches plus the
+// flow into fixed cells (darcy::Flow::fixed_inflow).
 //
 // Force map cells -> grains (Interpolation): cell_constant (default; the Darcy-consistent closure
 // always uses it, which makes its total exact) or linear: the interstitial velocity and porosity
@@ -73,6 +78,23 @@ struct DarcyCouplingSettings {
   std::vector<std::uint8_t> far_field;          // per cell (or empty): 1 = porosity held at law.n0
                                                 // (sand the DEM does not simulate, e.g. beyond a
                                                 // bed that fills only part of the grid)
+  std::vector<std::uint8_t> sealed;             // per cell (or empty): 1 = impermeable, k = sealed_factor * k0
+                                                // in every direction after the porosity law (the
+                                                // pipe's wall and interior away from its orifice)
+  std::vector<std::uint8_t> open;               // per cell (or empty): 1 = water without sand, k =
+                                                // open_factor * k0 (the pipe's interior behind an
+                                                // orifice: the face's resistance is the sand
+                                                // half-cell's alone, as on a defect patch)
+  std::vector<double> excluded;                 // per cell (or empty): volume fraction in [0, 1) the grains
+                                                // cannot fill (the pipe in a cell its surface cuts): the
+                                                // porosity is measured over the rest, n = 1 - (1 - n_map)/(1 - f)
+  // Why not k = 0 and k = inf: with k = 0 the cell's head gradient -q/k is undefined (0/0) and a
+  // free cell whose every neighbour is sealed keeps no conductance (the assembler then freezes its
+  // head); an infinite k is not finite arithmetic. 1e-12 k0 leaks ~1e-12 of the sand's flow per
+  // unit head, far below the solve tolerance; 1e6 k0 makes the pipe half-cell's resistance 1e-6
+  // of the sand half-cell's.
+  double sealed_factor = 1e-12;
+  double open_factor = 1e6;
   std::function<void(const std::string&)> warn; // warnings (default: one line on stderr)
 
   void validate() const {
@@ -142,6 +164,19 @@ public:
     const std::size_t N = flow.size();
     require(s_.far_field.empty() || s_.far_field.size() == N,
             "DarcyCoupling: far_field has " + std::to_string(s_.far_field.size()) + " entries for " + std::to_string(N) + " cells");
+    require(s_.sealed.empty() || s_.sealed.size() == N,
+            "DarcyCoupling: sealed has " + std::to_string(s_.sealed.size()) + " entries for " + std::to_string(N) + " cells");
+    require(s_.open.empty() || s_.open.size() == N,
+            "DarcyCoupling: open has " + std::to_string(s_.open.size()) + " entries for " + std::to_string(N) + " cells");
+    require(s_.sealed_factor > 0.0 && s_.sealed_factor <= 1.0 && s_.open_factor >= 1.0 && std::isfinite(s_.open_factor),
+            "DarcyCoupling: need 0 < sealed_factor <= 1 <= open_factor < inf");
+    require(s_.excluded.empty() || s_.excluded.size() == N,
+            "DarcyCoupling: excluded has " + std::to_string(s_.excluded.size()) + " entries for " + std::to_string(N) + " cells");
+    for (std::size_t c = 0; c < s_.excluded.size(); ++c)
+      require(s_.excluded[c] >= 0.0 && s_.excluded[c] < 1.0,
+              "DarcyCoupling: excluded fraction of cell " + std::to_string(c) + " must lie in [0, 1)");
+    for (std::size_t c = 0; c < s_.sealed.size() && c < s_.open.size(); ++c)
+      require(!(s_.sealed[c] && s_.open[c]), "DarcyCoupling: cell " + std::to_string(c) + " is both sealed and open");
     n_.assign(N, s_.law.n0);
     share_.assign(N, 0.0);
     for (int a = 0; a < grid_dim; ++a) {
@@ -178,6 +213,8 @@ public:
     // 1. porosity
     map_.map(p, field_);
     const std::size_t N = flow_->size();
+    for (std::size_t c = 0; c < s_.excluded.size(); ++c)
+      if (s_.excluded[c] > 0.0) field_.porosity[c] = 1.0 - (1.0 - field_.porosity[c]) / (1.0 - s_.excluded[c]);
     for (std::size_t c = 0; c < s_.far_field.size(); ++c)
       if (s_.far_field[c]) field_.porosity[c] = s_.law.n0;
     double nsum = 0.0;
@@ -202,6 +239,15 @@ public:
     flow_->set_porosity(field_.porosity);
     const auto up = flow_->conductivity_from_porosity(s_.law);
     r.clamped_cells = up.clamped();
+    if (!s_.sealed.empty() || !s_.open.empty()) {
+      auto& k = flow_->fields().conductivity;
+      for (std::size_t c = 0; c < N; ++c) {
+        const bool sealed = c < s_.sealed.size() && s_.sealed[c], open = c < s_.open.size() && s_.open[c];
+        if (!sealed && !open) continue;
+        const double kc = (sealed ? s_.sealed_factor : s_.open_factor) * s_.law.k0;
+        for (int a = 0; a < grid_dim; ++a) k[a][c] = kc;
+      }
+    }
     for (std::size_t c = 0; c < N; ++c) n_[c] = std::clamp(field_.porosity[c], s_.law.n_min, s_.law.n_max);
     auto t2 = Clock::now();
     // 3. water level
@@ -229,7 +275,13 @@ public:
     darcy::head_gradient_native<grid_dim>(flow_->fields(), q_, grad_);
     const double d_re = s_.reynolds_diameter > 0.0 ? s_.reynolds_diameter : mean_diameter(p);
     const auto& wat = flow_->water();
+    const auto& bc = flow_->boundary();
     for (std::size_t c = 0; c < N; ++c) {
+      if (bc.is_fixed(c)) {  // a drained region (the pipe): no seepage drag on grains inside, no pore Re
+        for (int a = 0; a < grid_dim; ++a) uf_[a][c] = grad_[a][c] = 0.0;
+        share_[c] = 0.0;
+        continue;
+      }
       double qn = 0.0;
       for (int a = 0; a < grid_dim; ++a) {
         uf_[a][c] = q_[a][c] / n_[c];
@@ -249,7 +301,8 @@ public:
         if (re >= s_.reynolds_limit) ++r.cells_above_re_limit;
       }
     }
-    r.defect_flow = flow_->defect_inflow();
+    // Q_w: out through the defect patches plus into fixed cells (a drained pipe on a Cartesian grid)
+    r.defect_flow = flow_->defect_inflow() + (bc.any_fixed() ? flow_->fixed_inflow() : 0.0);
     last_q_ = r.defect_flow;
     initialised_ = true;
     auto t4 = Clock::now();
@@ -302,7 +355,7 @@ public:
     if (p.inv_mass[i] == 0.0) return VecD::Zero();
     const VecD x = wrap(p.position[i]);
     const std::size_t c = flow_->locate(x);
-    if (c == darcy::Grid<Coord>::npos) return VecD::Zero();
+    if (c == darcy::Grid<Coord>::npos || flow_->boundary().is_fixed(c)) return VecD::Zero();
     const auto& w = flow_->water();
     const double vp = dem::sphere_volume(p.radius[i]);
     const Native xn = native(x);

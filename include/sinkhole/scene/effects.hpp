@@ -134,6 +134,14 @@ struct DarcyFlow {
     Coupling& coupling() { return *fluid_; }
     const Coupling& coupling() const { return *fluid_; }
     darcy::PatchId defect_patch() const { return defect_; }
+    // 3D pipe on a Cartesian grid (drain_pipe): per cell 1 = sealed / open pipe cell, 1 = held at
+    // n0, the volume fraction inside the pipe; the open faces' total area (m^2) and count
+    const std::vector<std::uint8_t>& sealed_cells() const { return sealed_; }
+    const std::vector<std::uint8_t>& open_cells() const { return open_; }
+    const std::vector<std::uint8_t>& far_field_cells() const { return far_field_; }
+    const std::vector<double>& excluded_fraction() const { return excluded_; }
+    double orifice_area() const { return orifice_area_; }
+    std::size_t orifice_faces() const { return orifice_faces_; }
 
     template <class Ctx>
     void setup(Ctx& ctx) {
@@ -162,6 +170,9 @@ struct DarcyFlow {
       if constexpr (!polar)
         for (int a = 0; a < Dim - 1; ++a) s.porosity.periodic[a] = g.periodic;
       s.far_field = far_field_;
+      s.sealed = sealed_;
+      s.open = open_;
+      s.excluded = excluded_;
       const std::string map = c.text("darcy.porosity_map");
       s.porosity.method = map == "subsampled" ? coupling::PorosityMethod::subsampled
                           : map == "measurement-sphere" ? coupling::PorosityMethod::measurement_sphere
@@ -193,14 +204,15 @@ struct DarcyFlow {
     }
 
     // Cartesian cells of size h over the bed (box x floor..surface); head on top, the defect on
-    // the floor or the side wall, the optional floor inlet.
+    // the floor or the side wall, the optional floor inlet; 3D pipe scenes drain into the pipe's
+    // cells (drain_pipe).
     template <class Ctx>
     void build_cartesian(Ctx& ctx, double h) {
       const auto& g = ctx.geometry;
       const auto& c = ctx.config;
       constexpr int up = Dim - 1;
-      require(!g.has_pipe(), c.where("pipe.radius") + ": a Cartesian grid would let the water through the pipe's "
-                                                      "interior; pipe scenes use darcy.grid = \"polar\" (2D)");
+      require(Dim == 3 || !g.has_pipe(), c.where("pipe.radius") + ": a Cartesian grid would let the water through the pipe's "
+                                                                  "interior; pipe scenes use darcy.grid = \"polar\" (2D)");
       typename darcy::Grid<Coord>::Point lo{}, hi{};
       typename darcy::Grid<Coord>::Index n{};
       for (int a = 0; a < Dim; ++a) {
@@ -208,8 +220,25 @@ struct DarcyFlow {
         hi[a] = a == up ? ctx.surface : g.hi[a];
         n[a] = std::max(1, static_cast<int>(std::lround((hi[a] - lo[a]) / h)));
       }
-      flow_ = std::make_unique<Flow>(darcy::Grid<Coord>::uniform(Coord{}, lo, hi, n));
+      if (Dim == 3 && g.has_pipe()) {
+        // across (x) and along (y) the pipe: cells of D / ceil(D / h) with edges on the defect's
+        // rim (its footprint is then whole faces: D x D open at the crown), the same width out
+        // to the walls (the last cell on each side 0.5 to 1.5 of it); the vertical is uniform
+        std::array<std::vector<double>, Dim> e;
+        for (int a = 0; a < Dim; ++a)
+          e[a] = a == up ? darcy::uniform_edges(lo[a], hi[a], n[a])
+                         : darcy::refined_edges(lo[a], hi[a], g.defect_centre[a] - 0.5 * g.defect.size,
+                                                g.defect_centre[a] + 0.5 * g.defect.size, h, 1.0);
+        flow_ = std::make_unique<Flow>(darcy::Grid<Coord>(Coord{}, std::move(e)));
+      } else {
+        flow_ = std::make_unique<Flow>(darcy::Grid<Coord>::uniform(Coord{}, lo, hi, n));
+      }
       top_ = flow_->boundary().add_head("water", darcy::Side{up, true}, 0.0);
+      if constexpr (Dim == 3)
+        if (g.has_pipe()) {
+          drain_pipe(ctx);
+          return;
+        }
       const double half = 0.5 * g.defect.size;
       auto inside = [&](const Vec<Dim>& x, int skip) {
         const bool circle = g.defect.shape == dem::DefectShape::circle;
@@ -235,6 +264,92 @@ struct DarcyFlow {
             if (std::abs(x[a] - 0.5 * (g.lo[a] + g.hi[a])) > w) return false;
           return true;
         });
+      }
+    }
+
+    // 3D pipe on the Cartesian grid (Sec. 7.3.2's drained pipe, Fig. 4.14's crown orifice): every
+    // cell whose centre lies inside the pipe (distance from the axis < R) is a fixed cell at the
+    // head of its centre's elevation (zero pressure: a free-draining pipe; phi's datum is the
+    // floor, as the top patch's). A pipe cell is open (water without sand) when it shares a face
+    // with a sand cell whose face centre lies in the defect's footprint, else sealed (the pipe
+    // wall). The footprint is measured as the DEM wall measures its hole (dem/walls/wall.hpp), in
+    // the pipe's frame at the defect centre: u along the tangent (-sin a, cos a) of the cross
+    // section, w along the axis (y), on the defect's side of the axis (radial component > 0):
+    // |u|, |w| < D/2 (square) or u^2 + w^2 < (D/2)^2 (circle), at the face centre. Any defect angle alpha works
+    // (read_geometry keeps the defect above the floor). Sand cells cut by the pipe's surface
+    // measure their porosity over the part outside the pipe (the excluded fraction, from 8 x 8
+    // sub-samples of the cross section).
+    template <class Ctx>
+    void drain_pipe(Ctx& ctx) {
+      const auto& g = ctx.geometry;
+      const auto& c = ctx.config;
+      constexpr int up = Dim - 1;
+      const auto& gr = flow_->grid();
+      const double R = g.pipe_radius;
+      auto radius = [&](const Vec<Dim>& x) { return std::hypot(x[0] - g.pipe_centre[0], x[up] - g.pipe_centre[up]); };
+      const std::size_t N = gr.size();
+      std::vector<std::uint8_t> pipe(N, 0);
+      for (std::size_t k = 0; k < N; ++k) pipe[k] = radius(gr.cell_centre_cartesian(k)) < R;
+      const double ca = std::cos(g.defect_angle), sa = std::sin(g.defect_angle), half = 0.5 * g.defect.size;
+      const double rim = half * (1.0 - 1e-9);  // a face centred on the rim is the footprint's side: closed
+      auto in_footprint = [&](const Vec<Dim>& x) {
+        const double a = x[0] - g.pipe_centre[0], b = x[up] - g.pipe_centre[up];
+        if (a * ca + b * sa <= 0.0) return false;  // the far side of the pipe
+        const double u = -a * sa + b * ca, w = x[1] - g.defect_centre[1];
+        if (g.defect.shape == dem::DefectShape::circle) return u * u + w * w < rim * rim;
+        return std::abs(u) < rim && std::abs(w) < rim;
+      };
+      open_.assign(N, 0);
+      sealed_.assign(N, 0);
+      far_field_.assign(N, 0);
+      excluded_.assign(N, 0.0);
+      orifice_area_ = 0.0;
+      orifice_faces_ = 0;
+      for (std::size_t k = 0; k < N; ++k) {
+        if (!pipe[k]) continue;
+        const auto xc = gr.cell_centre_cartesian(k);
+        for (int a = 0; a < Dim; ++a)
+          for (int hi_side = 0; hi_side < 2; ++hi_side) {
+            const int i = gr.index_along(k, a);
+            if (hi_side ? i + 1 >= gr.cells(a) : i == 0) continue;
+            const std::size_t nb = hi_side ? k + gr.stride(a) : k - gr.stride(a);
+            if (pipe[nb]) continue;
+            const darcy::Side side{a, hi_side == 1};
+            if (!in_footprint(gr.coord().to_cartesian(gr.face_centre(k, side)))) continue;
+            open_[k] = 1;
+            orifice_area_ += gr.face_area(k, side);
+            ++orifice_faces_;
+          }
+        flow_->boundary().fix_cell(k, xc[up]);
+        sealed_[k] = !open_[k];
+        far_field_[k] = 1;  // no sand inside: hold n0 (its k is overridden) rather than clamp an empty cell
+      }
+      require(orifice_faces_ > 0, c.where("darcy.cell_size") + ": the Cartesian grid is too coarse to open any cell "
+                                  "face in the pipe's " + std::to_string(g.defect.size * 1e3) + " mm defect; use cells "
+                                  "smaller than the defect");
+      // the volume fraction of each cell inside the pipe (cells near the surface only)
+      const int m = 8;
+      for (std::size_t k = 0; k < N; ++k) {
+        if (pipe[k]) continue;
+        const auto xc = gr.cell_centre_cartesian(k);
+        double hmax = 0.0;
+        std::array<double, Dim> w{};
+        const auto idx = gr.unravel(k);
+        for (int a = 0; a < Dim; ++a) {
+          const auto& e = gr.edges(a);
+          w[a] = e[static_cast<std::size_t>(idx[a]) + 1] - e[static_cast<std::size_t>(idx[a])];
+          hmax = std::max(hmax, w[a]);
+        }
+        if (radius(xc) > R + hmax) continue;
+        int inside = 0;
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < m; ++j) {  // the pipe is a cylinder along y: sample x and the vertical
+            Vec<Dim> x = xc;
+            x[0] += ((i + 0.5) / m - 0.5) * w[0];
+            x[up] += ((j + 0.5) / m - 0.5) * w[up];
+            inside += radius(x) < R;
+          }
+        excluded_[k] = static_cast<double>(inside) / (m * m);
       }
     }
 
@@ -325,7 +440,10 @@ struct DarcyFlow {
     darcy::PatchId top_ = -1, defect_ = -1, inlet_ = -1;
     double inlet_head_ = 0.0, inlet_rate_ = 0.0, level_ = 0.0, time_ = 0.0;
     std::vector<double> restored_head_;
-    std::vector<std::uint8_t> far_field_;
+    std::vector<std::uint8_t> far_field_, sealed_, open_;
+    std::vector<double> excluded_;
+    double orifice_area_ = 0.0;
+    std::size_t orifice_faces_ = 0;
     double restored_level_ = 0.0;
     bool restored_ = false;
   };

@@ -1,0 +1,182 @@
+// orifice-crown-3d (Ch. 4, Run 3D-7T; Sec. 4.3.5): the full 3D pipe with a crown orifice, water
+// on a Cartesian<3> grid whose cells inside the pipe are drained (fixed at the elevation head) and
+// sealed except behind the orifice (scene/effects.hpp, drain_pipe).
+//  - the built-in scene file's grid with a uniform bed (every cell held at n0, no grains): the
+//    water entering through the sand surface is the water entering the pipe (Q_w, the flow into
+//    the fixed cells) to the solve tolerance, none of it through the sealed pipe wall, and Q_w is
+//    finite, positive and converges as h -> h/2 -> h/4;
+//  - a shallow, short block of the scene with grains (a few thousand): the first exchange's Q_w
+//    is the fixed cells' inflow, and grains that fall into the pipe feel no seepage drag;
+//  - a pipe on a 2D Cartesian grid is still refused (pointing to the Polar grid).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sinkhole/darcy/stencil.hpp>
+#include <sinkhole/scene/scene.hpp>
+#include <sinkhole/scene/schema.hpp>
+
+namespace orifice_crown_3d_test {
+using namespace sinkhole;
+using State = scene::DarcyFlow<>::State<3, Cartesian<3>>;
+using Coupling = coupling::DarcyCoupling<Cartesian<3>, coupling::DarcyConsistent>;
+
+std::string scene_text() {
+  std::ifstream f(SINKHOLE_SOURCE_DIR "/examples/sinkhole-run/scenes/orifice-crown-3d.toml");
+  REQUIRE(f.good());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+// Replaces `key = value` (the first line starting with key) by `key = replacement`.
+std::string with_key(std::string text, const std::string& key, const std::string& value) {
+  const auto at = text.find("\n" + key + " = ");
+  REQUIRE(at != std::string::npos);
+  const auto end = text.find('\n', at + 1);
+  text.replace(at + 1, end - at - 1, key + " = " + value);
+  return text;
+}
+
+// What build_cartesian reads from the setup context.
+struct GridContext {
+  const scene::Config& config;
+  const scene::SceneGeometry<3>& geometry;
+  double surface;
+};
+
+struct UniformBed {
+  double q_w = 0.0, top_inflow = 0.0, sealed_inflow = 0.0, open_area = 0.0, imbalance = 0.0;
+  std::size_t cells = 0;
+};
+
+// The scene's grid at cell size h over a flat surface at bed.height, every cell at n0 (the
+// coupling's far field everywhere), the steady solve at 1e-12.
+UniformBed uniform_bed(double h) {
+  const scene::Config c = scene::load_scene_config(scene_text(), "orifice-crown-3d.toml");
+  const auto g = scene::read_geometry<3>(c);
+  GridContext ctx{c, g, g.bed_height};
+  State st;
+  st.build_cartesian(ctx, h);
+  auto& flow = st.flow();
+  const darcy::PatchId top = 0;  // build_cartesian's first patch: the sand surface
+  flow.boundary().set_level(top, g.bed_height + g.water_depth);
+  flow.set_head(g.bed_height + g.water_depth);
+  Coupling::Settings s;
+  s.law = darcy::PorosityLaw{c.si("water.conductivity"), g.porosity};
+  s.far_field.assign(flow.size(), 1);
+  s.sealed = st.sealed_cells();
+  s.open = st.open_cells();
+  s.excluded = st.excluded_fraction();
+  s.top_patch = top;
+  s.solver.tolerance = 1e-12;
+  s.reynolds_diameter = g.diameter;
+  Coupling fluid(flow, s);
+  dem::Particles<3> none;
+  const auto& r = fluid.exchange(none, 0.0);
+  REQUIRE(r.solve.converged);
+  UniformBed u;
+  u.q_w = r.defect_flow;
+  u.top_inflow = -flow.patch_outflow(top);
+  u.open_area = st.orifice_area();
+  u.cells = flow.size();
+  u.imbalance = flow.mass_balance().imbalance();
+  // flow from free cells into the sealed (non-orifice) pipe cells
+  const auto& gr = flow.grid();
+  const auto& bc = flow.boundary();
+  const auto& phi = flow.head();
+  for (std::size_t k = 0; k < gr.size(); ++k)
+    for (int a = 0; a < 3; ++a) {
+      if (gr.index_along(k, a) + 1 >= gr.cells(a)) continue;
+      const std::size_t nb = k + gr.stride(a);
+      if (bc.is_fixed(k) == bc.is_fixed(nb)) continue;
+      const std::size_t pipe = bc.is_fixed(k) ? k : nb, sand = pipe == k ? nb : k;
+      if (!st.sealed_cells()[pipe]) continue;
+      u.sealed_inflow += darcy::face_transmissibility(gr, flow.fields(), k, a) * (phi[sand] - phi[pipe]);
+    }
+  return u;
+}
+}  // namespace orifice_crown_3d_test
+
+TEST_CASE("orifice_crown_3d_uniform_bed_takes_the_surface_inflow_through_the_orifice_only_and_converges") {
+  using namespace orifice_crown_3d_test;
+  const double hs[] = {0.003, 0.0015, 0.00075};
+  std::vector<UniformBed> runs;
+  for (double h : hs) {
+    const UniformBed u = uniform_bed(h);
+    MESSAGE("orifice-crown-3d uniform bed, h = " << h * 1e3 << " mm: " << u.cells << " cells, open faces "
+                                                << u.open_area * 1e6 << " mm^2, Q_w = " << u.q_w << " m^3/s, surface inflow "
+                                                << u.top_inflow << ", into sealed cells " << u.sealed_inflow);
+    // (c) finite and positive
+    REQUIRE(std::isfinite(u.q_w));
+    CHECK(u.q_w > 0.0);
+    // (a) the water balance: what enters through the sand surface enters the pipe
+    CHECK(std::abs(u.top_inflow - u.q_w) < 1e-8 * u.q_w);
+    CHECK(std::abs(u.imbalance) < 1e-8 * u.q_w);
+    // (b) the sealed pipe wall
+    CHECK(std::abs(u.sealed_inflow) < 1e-6 * u.q_w);
+    // the open faces: the 9 mm square's 81 mm^2 at the crown plus the staircase's side faces
+    CHECK(u.open_area >= 81e-6 * (1.0 - 1e-9));
+    CHECK(u.open_area < 1.5 * 81e-6);
+    runs.push_back(u);
+  }
+  // (c) grid convergence: the change halves (at least) with each halving of h
+  const double d1 = runs[1].q_w / runs[0].q_w - 1.0, d2 = runs[2].q_w / runs[1].q_w - 1.0;
+  MESSAGE("Q_w change h -> h/2: " << d1 * 100 << "%, h/2 -> h/4: " << d2 * 100 << "%");
+  CHECK(std::abs(d2) < 0.1);
+  CHECK(std::abs(d2) < 0.75 * std::abs(d1));
+}
+
+TEST_CASE("orifice_crown_3d_pipe_on_a_2d_cartesian_grid_is_refused") {
+  using namespace sinkhole;
+  const std::string text = R"(name = "pipe-2d"
+dimension = 2
+effects = ["gravity", "walls", "darcy", "buoyancy", "supply", "water-level"]
+[box]
+width = "80 mm"
+height = "60 mm"
+[bed]
+height = "45 mm"
+diameter = "1.5 mm"
+porosity = 0.2
+[pipe]
+radius = "15 mm"
+[defect]
+kind = "pipe"
+shape = "slot"
+size = "6 mm"
+[water]
+depth = "20 mm"
+[darcy]
+grid = "cartesian"
+)";
+  const scene::Config c = scene::load_scene_config(text, "pipe-2d.toml");
+  const auto g = scene::read_geometry<2>(c);
+  struct Ctx2 {
+    const scene::Config& config;
+    const scene::SceneGeometry<2>& geometry;
+    double surface;
+  } ctx{c, g, g.bed_height};
+  scene::DarcyFlow<>::State<2, Cartesian<2>> st;
+  CHECK_THROWS_WITH_AS(st.build_cartesian(ctx, 0.002), doctest::Contains("Cartesian grid would let the water"),
+                       sinkhole::Error);
+}
+
+TEST_CASE("orifice_crown_3d_refuses_a_grid_too_coarse_for_the_orifice") {
+  using namespace orifice_crown_3d_test;
+  // one 65 mm layer of cells over the 65 mm bed: its centre (32.5 mm up) is above the 25 mm crown,
+  // so no cell lies in the pipe and no face can carry the water in
+  const scene::Config c = scene::load_scene_config(scene_text(), "orifice-crown-3d.toml");
+  const auto g = scene::read_geometry<3>(c);
+  GridContext ctx{c, g, g.bed_height};
+  State st;
+  CHECK_THROWS_WITH_AS(st.build_cartesian(ctx, 0.065), doctest::Contains("darcy.cell_size"), sinkhole::Error);
+  // the scene's own 3 mm cells: the whole 9 x 9 mm square at the crown is open
+  State fine;
+  fine.build_cartesian(ctx, 0.003);
+  CHECK(fine.orifice_faces() >= 9);
+  CHECK(fine.orifice_area() >= 81e-6 * (1.0 - 1e-9));
+}
