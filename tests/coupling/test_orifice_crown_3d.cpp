@@ -132,27 +132,12 @@ TEST_CASE("orifice_crown_3d_uniform_bed_takes_the_surface_inflow_through_the_ori
 
 TEST_CASE("orifice_crown_3d_pipe_on_a_2d_cartesian_grid_is_refused") {
   using namespace sinkhole;
-  const std::string text = R"(name = "pipe-2d"
-dimension = 2
-effects = ["gravity", "walls", "darcy", "buoyancy", "supply", "water-level"]
-[box]
-width = "80 mm"
-height = "60 mm"
-[bed]
-height = "45 mm"
-diameter = "1.5 mm"
-porosity = 0.2
-[pipe]
-radius = "15 mm"
-[defect]
-kind = "pipe"
-shape = "slot"
-size = "6 mm"
-[water]
-depth = "20 mm"
-[darcy]
-grid = "cartesian"
-)";
+  // the bad-input case of tests/inputs (sinkhole-run refuses it at scene setup)
+  std::ifstream f(SINKHOLE_SOURCE_DIR "/tests/inputs/scenes/bad/pipe_on_a_cartesian_grid.toml");
+  REQUIRE(f.good());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
   const scene::Config c = scene::load_scene_config(text, "pipe-2d.toml");
   const auto g = scene::read_geometry<2>(c);
   struct Ctx2 {
@@ -179,4 +164,57 @@ TEST_CASE("orifice_crown_3d_refuses_a_grid_too_coarse_for_the_orifice") {
   fine.build_cartesian(ctx, 0.003);
   CHECK(fine.orifice_faces() >= 9);
   CHECK(fine.orifice_area() >= 81e-6 * (1.0 - 1e-9));
+}
+
+TEST_CASE("orifice_crown_3d_small_block_with_grains_drains_into_the_pipe_through_the_orifice") {
+  using namespace orifice_crown_3d_test;
+  // the scene's pipe, orifice, sand and water in a 12 mm slice along the pipe with 7 mm of sand
+  // over the crown (a few thousand grains), contacts at 1e5 N/m so that a few ms cost seconds
+  std::string text = scene_text();
+  text = with_key(text, "depth", "\"12 mm\"");
+  text = with_key(text, "height", "\"60 mm\"");  // [box] height: the first `height` key
+  const std::string bed = "\nheight = \"65 mm\"";
+  REQUIRE(text.find(bed) != std::string::npos);
+  text.replace(text.find(bed), bed.size(), "\nheight = \"32 mm\"");
+  text = with_key(text, "normal_stiffness", "\"1e5 N/m\"");
+  text = with_key(text, "shear_stiffness", "\"1e5 N/m\"");
+  using Block = scene::Scene<3, Cartesian<3>, scene::Gravity, scene::Walls, scene::DarcyFlow<>, scene::Buoyancy,
+                             scene::Supply>;
+  Block s(scene::load_scene_config(text, "orifice-crown-3d-block.toml"));
+  auto& fluid = s.effect<scene::DarcyFlow<>>();
+  const auto& r0 = fluid.coupling().last_exchange();
+  const auto& flow = fluid.flow();
+  MESSAGE("orifice-crown-3d block: " << s.system().size() << " grains, " << flow.size() << " cells, first Q_w = "
+                                     << r0.defect_flow << " m^3/s, max pore Re " << r0.max_reynolds << ", porosity "
+                                     << r0.porosity_min << " .. " << r0.porosity_max);
+  CHECK(fluid.defect_patch() < 0);  // no defect patch: the pipe's cells take the water
+  CHECK(r0.defect_flow > 0.0);
+  CHECK(r0.defect_flow == doctest::Approx(flow.fixed_inflow()).epsilon(1e-12));
+  CHECK(std::abs(-flow.patch_outflow(0) - r0.defect_flow) < 1e-6 * r0.defect_flow);  // darcy.tolerance 1e-10
+  CHECK(r0.total_drag.z() < 0.0);  // the seepage pulls the bed down towards the pipe
+  s.advance(0.005);
+  // grains in the pipe's staircase cells (fixed cells reaching past the pipe's surface): those in
+  // the cells behind the orifice are pulled into it, and none sits inside the pipe itself
+  const auto& p = s.system().particles();
+  const auto& open = fluid.open_cells();
+  std::size_t in_pipe_cells = 0, in_open = 0;
+  Vec<3> open_drag = Vec<3>::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t c = flow.locate(p.position[i]);
+    if (c == darcy::Grid<Cartesian<3>>::npos || !flow.boundary().is_fixed(c)) continue;
+    ++in_pipe_cells;
+    const Vec<3> fd = fluid.coupling().drag(p, i);
+    CHECK(fd.allFinite());
+    if (open[c]) {
+      ++in_open;
+      open_drag += fd;
+    }
+    CHECK(std::hypot(p.position[i].x() - 0.032, p.position[i].z()) > 0.025 - p.radius[i]);
+  }
+  MESSAGE("after " << s.time() << " s: " << s.grains_lost() << " grains lost, " << in_pipe_cells
+                   << " in pipe cells (" << in_open << " behind the orifice, drag " << open_drag.transpose()
+                   << " N), sand " << s.sand_volume() << " m^3");
+  if (in_open > 0) CHECK(open_drag.z() < 0.0);
+  const auto ledger = s.effect<scene::Supply>().layer->ledger(s.system());
+  CHECK(ledger.balanced());
 }

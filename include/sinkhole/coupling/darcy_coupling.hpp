@@ -25,8 +25,8 @@
 // Between exchanges the fluid fields are frozen; the per-grain force is evaluated in add_force at
 // every DEM step from the grain's current cell and velocity (so reordering by the neighbour list
 // does not matter): buoyancy (Eq. 5.2, when the grain's centre is below the free surface) + drag
-// (the closure, closures.hpp). A grain whose centre is outside the grid, or in a fixed cell (a
-// drained region: the pipe's interior on a Cartesian grid), feels buoyancy only.
+// (the closure, closures.hpp). A grain whose centre is outside the grid feels buoyancy only; one
+// in a fixed cell feels the fields of the cell's busiest free neighbour (borrow_fixed_cell_fields).
 // Cells cut by a solid (Settings::excluded) measure their porosity over the part outside it;
 // sealed / open cells (Settings::sealed, ::open) override the porosity law's conductivity after
 // step 2; Q_w (ExchangeReport::defect_flow) is the outflow through the defect patches plus the
@@ -277,11 +277,7 @@ public:
     const auto& wat = flow_->water();
     const auto& bc = flow_->boundary();
     for (std::size_t c = 0; c < N; ++c) {
-      if (bc.is_fixed(c)) {  // a drained region (the pipe): no seepage drag on grains inside, no pore Re
-        for (int a = 0; a < grid_dim; ++a) uf_[a][c] = grad_[a][c] = 0.0;
-        share_[c] = 0.0;
-        continue;
-      }
+      if (bc.is_fixed(c)) continue;  // below: fields borrowed from a free neighbour; no pore Re
       double qn = 0.0;
       for (int a = 0; a < grid_dim; ++a) {
         uf_[a][c] = q_[a][c] / n_[c];
@@ -301,6 +297,7 @@ public:
         if (re >= s_.reynolds_limit) ++r.cells_above_re_limit;
       }
     }
+    if (bc.any_fixed()) borrow_fixed_cell_fields();
     // Q_w: out through the defect patches plus into fixed cells (a drained pipe on a Cartesian grid)
     r.defect_flow = flow_->defect_inflow() + (bc.any_fixed() ? flow_->fixed_inflow() : 0.0);
     last_q_ = r.defect_flow;
@@ -355,7 +352,7 @@ public:
     if (p.inv_mass[i] == 0.0) return VecD::Zero();
     const VecD x = wrap(p.position[i]);
     const std::size_t c = flow_->locate(x);
-    if (c == darcy::Grid<Coord>::npos || flow_->boundary().is_fixed(c)) return VecD::Zero();
+    if (c == darcy::Grid<Coord>::npos) return VecD::Zero();
     const auto& w = flow_->water();
     const double vp = dem::sphere_volume(p.radius[i]);
     const Native xn = native(x);
@@ -444,6 +441,42 @@ private:
     double s = 0.0;
     for (double r : p.radius) s += 2.0 * r;
     return s / static_cast<double>(p.size());
+  }
+
+  // A fixed cell's own fields say nothing about the sand in it (on a Cartesian grid the pipe's
+  // staircase cells reach past the pipe's surface into the bed): it takes the interstitial velocity
+  // and head gradient of the free face neighbour that exchanges the most water with it, and the
+  // share 1/(1 - n) of that neighbour (the seepage force per unit solid volume); with no free
+  // neighbour, zero. Grains inside the pipe itself are eroded as they pass the defect
+  // (dem/walls/wall.hpp), so they do not linger there.
+  void borrow_fixed_cell_fields() {
+    const auto& g = flow_->grid();
+    const auto& bc = flow_->boundary();
+    const auto& phi = flow_->head();
+    constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+    for (std::size_t c = 0; c < flow_->size(); ++c) {
+      if (!bc.is_fixed(c)) continue;
+      std::size_t best = none;
+      double fbest = 0.0;
+      for (int a = 0; a < grid_dim; ++a) {
+        const int i = g.index_along(c, a);
+        for (int side = 0; side < 2; ++side) {
+          if (side ? i + 1 >= g.cells(a) : i == 0) continue;
+          const std::size_t nb = side ? c + g.stride(a) : c - g.stride(a);
+          if (bc.is_fixed(nb)) continue;
+          const double F = std::abs(darcy::face_transmissibility(g, flow_->fields(), std::min(c, nb), a) * (phi[nb] - phi[c]));
+          if (best == none || F > fbest) {
+            best = nb;
+            fbest = F;
+          }
+        }
+      }
+      for (int a = 0; a < grid_dim; ++a) {
+        uf_[a][c] = best == none ? 0.0 : uf_[a][best];
+        grad_[a][c] = best == none ? 0.0 : grad_[a][best];
+      }
+      share_[c] = best == none ? 0.0 : 1.0 / (1.0 - n_[best]);
+    }
   }
 
   std::string cell_text(std::size_t c) const {
