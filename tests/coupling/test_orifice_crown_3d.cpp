@@ -4,7 +4,7 @@
 //  - the built-in scene file's grid with a uniform bed (every cell held at n0, no grains): the
 //    water entering through the sand surface is the water entering the pipe (Q_w, the flow into
 //    the fixed cells) to the solve tolerance, none of it through the sealed pipe wall, and Q_w is
-//    finite, positive and converges as h -> h/2 -> h/4;
+//    finite, positive and converges as h = 3 -> 1.5 -> 0.75 mm;
 //  - a shallow, short block of the scene with grains (a few thousand): the first exchange's Q_w
 //    is the fixed cells' inflow, and grains that fall into the pipe feel no seepage drag;
 //  - a pipe on a 2D Cartesian grid is still refused (pointing to the Polar grid).
@@ -123,11 +123,12 @@ TEST_CASE("orifice_crown_3d_uniform_bed_takes_the_surface_inflow_through_the_ori
     CHECK(u.open_area < 1.5 * 81e-6);
     runs.push_back(u);
   }
-  // (c) grid convergence: the change halves (at least) with each halving of h
+  // (c) grid convergence (observed: +16% from 3 to 1.5 mm, the 3 x 3 cells over the orifice
+  // being coarse; -0.04% from 1.5 to 0.75 mm): the second halving changes Q_w by under 2%
   const double d1 = runs[1].q_w / runs[0].q_w - 1.0, d2 = runs[2].q_w / runs[1].q_w - 1.0;
   MESSAGE("Q_w change h -> h/2: " << d1 * 100 << "%, h/2 -> h/4: " << d2 * 100 << "%");
-  CHECK(std::abs(d2) < 0.1);
-  CHECK(std::abs(d2) < 0.75 * std::abs(d1));
+  CHECK(std::abs(d2) < 0.02);
+  CHECK(std::abs(d2) < 0.5 * std::abs(d1));
 }
 
 TEST_CASE("orifice_crown_3d_pipe_on_a_2d_cartesian_grid_is_refused") {
