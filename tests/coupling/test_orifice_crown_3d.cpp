@@ -7,7 +7,9 @@
 //    finite, positive and converges as h = 3 -> 1.5 -> 0.75 mm;
 //  - a shallow, short block of the scene with grains (a few thousand): the first exchange's Q_w
 //    is the fixed cells' inflow, and grains that fall into the pipe feel no seepage drag;
-//  - a pipe on a 2D Cartesian grid is still refused (pointing to the Polar grid).
+//  - an orifice at alpha = 45 deg opens a staircase of faces and balances the same way;
+//  - a pipe on a 2D Cartesian grid is still refused (pointing to the Polar grid), and a grid too
+//    coarse to open a face in the orifice names darcy.cell_size.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -55,8 +57,8 @@ struct UniformBed {
 
 // The scene's grid at cell size h over a flat surface at bed.height, every cell at n0 (the
 // coupling's far field everywhere), the steady solve at 1e-12.
-UniformBed uniform_bed(double h) {
-  const scene::Config c = scene::load_scene_config(scene_text(), "orifice-crown-3d.toml");
+UniformBed uniform_bed(double h, const std::string& text = scene_text()) {
+  const scene::Config c = scene::load_scene_config(text, "orifice-crown-3d.toml");
   const auto g = scene::read_geometry<3>(c);
   GridContext ctx{c, g, g.bed_height};
   State st;
@@ -129,6 +131,20 @@ TEST_CASE("orifice_crown_3d_uniform_bed_takes_the_surface_inflow_through_the_ori
   MESSAGE("Q_w change h -> h/2: " << d1 * 100 << "%, h/2 -> h/4: " << d2 * 100 << "%");
   CHECK(std::abs(d2) < 0.02);
   CHECK(std::abs(d2) < 0.5 * std::abs(d1));
+}
+
+TEST_CASE("orifice_crown_3d_an_orifice_at_45_degrees_drains_the_same_way") {
+  using namespace orifice_crown_3d_test;
+  // the footprint measured in the pipe's tangent frame at alpha = 45 deg: a staircase of
+  // horizontal and vertical faces, about D^2 (cos a + sin a) of them
+  const UniformBed u = uniform_bed(0.003, with_key(scene_text(), "angle", "\"45 deg\""));
+  MESSAGE("alpha = 45 deg, h = 3 mm: open faces " << u.open_area * 1e6 << " mm^2, Q_w = " << u.q_w << " m^3/s");
+  CHECK(u.q_w > 0.0);
+  CHECK(std::abs(u.top_inflow - u.q_w) < 1e-8 * u.q_w);
+  CHECK(std::abs(u.sealed_inflow) < 1e-6 * u.q_w);
+  const double projected = 81e-6 * std::sqrt(2.0);
+  CHECK(u.open_area > 0.5 * projected);
+  CHECK(u.open_area < 2.0 * projected);
 }
 
 TEST_CASE("orifice_crown_3d_pipe_on_a_2d_cartesian_grid_is_refused") {

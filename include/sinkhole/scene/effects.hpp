@@ -221,6 +221,9 @@ struct DarcyFlow {
         n[a] = std::max(1, static_cast<int>(std::lround((hi[a] - lo[a]) / h)));
       }
       if (Dim == 3 && g.has_pipe()) {
+        require(g.place == DefectPlace::pipe, c.where("defect.kind") + ": a 3D pipe scene with water drains "
+                                              "through the pipe's defect (defect.kind = \"pipe\")");
+        require(!g.has_inlet(), c.where("water.inlet_head") + ": a pipe scene has no floor inlet");
         // across (x) and along (y) the pipe: cells of D / ceil(D / h) with edges on the defect's
         // rim (its footprint is then whole faces: D x D open at the crown), the same width out
         // to the walls (the last cell on each side 0.5 to 1.5 of it); the vertical is uniform
@@ -275,8 +278,9 @@ struct DarcyFlow {
     // wall). The footprint is measured as the DEM wall measures its hole (dem/walls/wall.hpp), in
     // the pipe's frame at the defect centre: u along the tangent (-sin a, cos a) of the cross
     // section, w along the axis (y), on the defect's side of the axis (radial component > 0):
-    // |u|, |w| < D/2 (square) or u^2 + w^2 < (D/2)^2 (circle), at the face centre. Any defect angle alpha works
-    // (read_geometry keeps the defect above the floor). Sand cells cut by the pipe's surface
+    // |u|, |w| < D/2 (square) or u^2 + w^2 < (D/2)^2 (circle), at the face centre. Any defect
+    // angle alpha works (read_geometry keeps the defect above the floor; away from the crown the
+    // footprint is a staircase of whole faces). Sand cells cut by the pipe's surface
     // measure their porosity over the part outside the pipe (the excluded fraction, from 8 x 8
     // sub-samples of the cross section).
     template <class Ctx>
@@ -325,8 +329,8 @@ struct DarcyFlow {
         far_field_[k] = 1;  // no sand inside: hold n0 (its k is overridden) rather than clamp an empty cell
       }
       require(orifice_faces_ > 0, c.where("darcy.cell_size") + ": the Cartesian grid is too coarse to open any cell "
-                                  "face in the pipe's " + std::to_string(g.defect.size * 1e3) + " mm defect; use cells "
-                                  "smaller than the defect");
+                                  "face in the pipe's defect (no cell centre lies inside the pipe under it); use "
+                                  "cells smaller than the pipe's radius and the defect");
       // the volume fraction of each cell inside the pipe (cells near the surface only)
       const int m = 8;
       for (std::size_t k = 0; k < N; ++k) {
