@@ -126,7 +126,8 @@ struct ExchangeReport {
   std::size_t overfull_cells = 0;  // cells with V_solid > V_cell (overlaps)
   std::size_t grains_outside = 0;  // grains whose centre is outside the grid
   darcy::SolveReport solve;
-  double defect_flow = 0.0;        // Q_w (m^3/s; 2D per m; Axisymmetric: full revolution)
+  double defect_flow = 0.0;        // Q_w (m^3/s; 2D per m; Axisymmetric: full revolution): defect
+                                   // patches' outflow + flow into fixed cells (a drained pipe)
   double water_level = 0.0;        // m (free surface)
   double head_top = 0.0;           // m, total head set on the top patch
   double water_outflow = 0.0;      // m^3 leaving during the interval (Q of the previous solve * dt)
