@@ -205,3 +205,50 @@ TEST_CASE("wedge_domains_refuse_angles_above_120_degrees_and_periodic_horizontal
   CHECK_THROWS_WITH_AS(d.validate(), doctest::Contains("periodic in a horizontal direction"), sinkhole::Error);
   CHECK_THROWS_WITH_AS(Domain<2>::wedge_about(90.0 * deg, 0.0, 0.0), doctest::Contains("needs 3D"), sinkhole::Error);
 }
+
+TEST_CASE("a_wedge_restored_from_its_saved_contacts_continues_as_the_original") {
+  // A checkpoint's path (scene.hpp): the contacts saved by id seed the lists of a fresh system
+  // holding the same grains; its rebuild wraps grains that left the wedge and turns their
+  // histories. Friction on, so a lost or unturned spring would show in the trajectories.
+  const double angle = 90.0 * deg;
+  const auto c = cloud(angle, 3e-3, 9e-3, 6e-3, 100, 0.02 * r, 3.0, 21);
+  LinearLaw<3> law = table_5_1_law<3>();
+  law.normal.kn = law.tangential.ks = 1e5;
+  const auto dom = Domain<3>::wedge_about(angle, 0.0, 0.0);
+  System<3> a(law, law, dom, undamped());
+  for (std::size_t k = 0; k < c.x.size(); ++k) a.add_grain(c.x[k], c.radius[k], 2650.0, c.v[k]);
+  a.set_time_step(a.auto_time_step());
+  a.run(1500);
+  using Saved = NeighborList<3, LinearLaw<3>::History>::SavedContact;
+  std::vector<Saved> pairs, cross, walls;
+  const auto& nl = a.neighbor_list();
+  const auto& pa = a.particles();
+  for (std::size_t i = 0; i + 1 < nl.offset.size(); ++i)
+    for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
+      pairs.push_back({pa.id[i], pa.id[nl.neighbor[k]], nl.history[k]});
+  std::size_t springs = 0;
+  for (std::size_t k = 0; k < nl.cross_i.size(); ++k) {
+    cross.push_back({pa.id[nl.cross_i[k]], pa.id[nl.cross_j[k]], nl.cross_history[k]});
+    springs += nl.cross_history[k].t.squaredNorm() > 0.0;
+  }
+  REQUIRE(springs > 0);  // tangential springs across the sides are in the saved state
+  System<3> b(law, law, dom, undamped());
+  for (GrainId g = 0; g < pa.id_bound(); ++g) {
+    const std::size_t i = pa.index_of(g);
+    b.add_grain(pa.position[i], pa.radius[i], 2650.0, pa.velocity[i]);
+    b.particles().spin[b.particles().size() - 1] = pa.spin[i];
+  }
+  b.set_time_step(a.time_step());
+  b.neighbor_list_for_restore().seed(b.particles(), pairs, cross, walls);
+  b.rebuild();
+  a.run(1500);
+  b.run(1500);
+  a.rebuild();
+  b.rebuild();
+  double worst = 0.0;
+  for (GrainId g = 0; g < pa.id_bound(); ++g)
+    worst = std::max(worst, (a.particles().position[a.particles().index_of(g)] -
+                             b.particles().position[b.particles().index_of(g)]).norm());
+  INFO("worst position gap after 1500 more steps: ", worst, " m (", springs, " springs across the sides saved)");
+  CHECK(worst < 1e-12);
+}
