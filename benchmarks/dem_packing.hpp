@@ -3,6 +3,8 @@
 // jittered square (2D) / simple-cubic (3D) lattice -- coordination 4 / 6, about that of a
 // settled bed -- on a floor with periodic sides, relaxed briefly under gravity with the peers'
 // physics (kn = ks = 1e8 N/m, mu = 0.5, dashpots with restitution 0.5, PFC local damping 0.1).
+// With `wedge` (3D) the same lattice fills the quarter x, y >= 0 of a 90 deg wedge about the
+// vertical axis through the origin (rotationally periodic sides; walls at x, y = width).
 #include <cmath>
 #include <random>
 
@@ -11,7 +13,7 @@
 namespace sinkhole::bench {
 
 template <int Dim>
-dem::System<Dim> settled_packing(std::size_t n, int threads, int relax_steps = 400) {
+dem::System<Dim> settled_packing(std::size_t n, int threads, int relax_steps = 400, bool wedge = false) {
   using VecD = Vec<Dim>;
   const double r = 0.75e-3, d = 2 * r;
   const double spacing = (1.0 - 1e-7) * d;
@@ -27,8 +29,11 @@ dem::System<Dim> settled_packing(std::size_t n, int threads, int relax_steps = 4
   per.fill(true);
   per[Dim - 1] = false;
   auto law = dem::peers_law<Dim>();
-  dem::System<Dim> sys(law, law, dem::Domain<Dim>::box(lo, hi, per), s);
+  const auto domain = wedge ? dem::Domain<Dim>::wedge_about(0.5 * constants::pi, 0.0, 0.0) : dem::Domain<Dim>::box(lo, hi, per);
+  dem::System<Dim> sys(law, law, domain, s);
   sys.add_wall(dem::Wall<Dim>::plane(VecD::Zero(), VecD::Unit(Dim - 1)));
+  if (wedge)
+    for (int a = 0; a + 1 < Dim; ++a) sys.add_wall(dem::Wall<Dim>::plane(hi, -VecD::Unit(a)));
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> jitter(-1e-8 * r, 1e-8 * r);
   sys.particles().reserve(n);

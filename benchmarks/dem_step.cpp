@@ -1,5 +1,6 @@
-// bench_dem: one DEM step (contacts + integration, gravity) on settled packings, and the
-// neighbour rebuild. Args: N, OpenMP threads. Counters: particle_steps_per_s (wall clock),
+// bench_dem: one DEM step (contacts + integration, gravity) on settled packings, the same in a
+// 90 deg rotationally periodic wedge (BM_StepWedge: the serial loop over the pairs across its
+// sides), and the neighbour rebuild. Args: N, OpenMP threads. Counters: particle_steps_per_s (wall clock),
 // particle_steps_per_cpu_s (per CPU second of the whole process, all threads: on a loaded
 // machine the wall figure measures the load, this one the code), bytes_per_grain (grain +
 // neighbour + contact storage / N).
@@ -19,11 +20,11 @@ double process_cpu_seconds() {
 }
 }  // namespace
 
-template <int Dim>
+template <int Dim, bool Wedge = false>
 static void BM_Step(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  auto sys = bench::settled_packing<Dim>(n, threads);
+  auto sys = bench::settled_packing<Dim>(n, threads, 400, Wedge);
   dem::Gravity<Dim> g;
   const std::size_t builds0 = sys.neighbor_list().build_count();
   const double cpu0 = process_cpu_seconds();
@@ -40,6 +41,13 @@ static void BM_Step(benchmark::State& state) {
   state.counters["pairs_per_grain"] =
       static_cast<double>(sys.neighbor_list().pair_count()) / static_cast<double>(n);
   state.counters["rebuilds"] = static_cast<double>(sys.neighbor_list().build_count() - builds0);
+  if constexpr (Wedge)
+    state.counters["wedge_pairs_per_grain"] =
+        static_cast<double>(sys.neighbor_list().cross_i.size()) / static_cast<double>(n);
+}
+template <int Dim>
+static void BM_StepWedge(benchmark::State& state) {
+  BM_Step<Dim, true>(state);
 }
 
 template <int Dim>
@@ -62,5 +70,6 @@ static void BM_Rebuild(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_Step, 2) SINKHOLE_DEM_ARGS;
 BENCHMARK_TEMPLATE(BM_Step, 3) SINKHOLE_DEM_ARGS;
+BENCHMARK_TEMPLATE(BM_StepWedge, 3)->Args({10000, 1})->Args({10000, 2})->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_Rebuild, 2) SINKHOLE_DEM_ARGS;
 BENCHMARK_TEMPLATE(BM_Rebuild, 3) SINKHOLE_DEM_ARGS;

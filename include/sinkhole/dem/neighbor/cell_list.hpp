@@ -128,6 +128,7 @@ public:
             if (x >= domain.hi[k]) x = domain.lo[k];  // rounding at the upper side
           }
     wedge = domain.wedge;
+    if (wedge.active()) wedge.cache();
     if constexpr (Dim == 3) wrap_into_wedge(p);
 
     // 2. grid

@@ -21,6 +21,15 @@ namespace sinkhole::dem {
 struct Wedge {
   double angle = 0.0;             // rad; 0: no wedge
   double axis_x = 0.0, axis_y = 0.0;
+  double cos_angle = 0.0, sin_angle = 0.0;  // set by cache() (the contact loop's rotations)
+  bool cached = false;
+
+  /// Stores cos and sin of the angle for the +/-1 rotations.
+  void cache() {
+    cos_angle = std::cos(angle);
+    sin_angle = std::sin(angle);
+    cached = true;
+  }
 
   bool active() const { return angle > 0.0; }
 
@@ -38,7 +47,8 @@ struct Wedge {
 
   /// A vector rotated by s wedge angles about the vertical.
   Vec<3> rotate_vector(const Vec<3>& v, int s) const {
-    const double c = std::cos(s * angle), sn = std::sin(s * angle);
+    const bool unit = cached && (s == 1 || s == -1);
+    const double c = unit ? cos_angle : std::cos(s * angle), sn = unit ? s * sin_angle : std::sin(s * angle);
     return {c * v[0] - sn * v[1], sn * v[0] + c * v[1], v[2]};
   }
   /// A point rotated by s wedge angles about the axis.
