@@ -31,7 +31,11 @@ target_link_libraries(sinkhole INTERFACE Eigen3::Eigen Boost::headers)
 
 # Flags for the project's own executables (not exported with the target).
 add_library(sinkhole_project_options INTERFACE)
+# -fno-math-errno: results unchanged, but sqrt needs no errno branch, which is what lets the
+# contact kernel vectorize (include/sinkhole/dem/contact/linear_batch.hpp; users of the headers
+# want it too, with -march=native on an AVX-512 machine).
 target_compile_options(sinkhole_project_options INTERFACE -Wall -Wextra -Wpedantic
+  -fno-math-errno
   $<$<BOOL:${SINKHOLE_WERROR}>:-Werror> $<$<BOOL:${SINKHOLE_NATIVE}>:-march=native>)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(sinkhole_project_options INTERFACE OpenMP::OpenMP_CXX)

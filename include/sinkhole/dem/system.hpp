@@ -37,6 +37,7 @@
 
 #include "../core/error.hpp"
 #include "contact/law.hpp"
+#include "contact/linear_batch.hpp"
 #include "domain.hpp"
 #include "effects.hpp"
 #include "energy.hpp"
@@ -408,29 +409,10 @@ private:
     }
   }
 
-  // Contact kinematics of grain i with a partner j whose centre is at x_i - d (|d|^2 = d2 <
-  // (r_i + r_j)^2), moving with vj, wj. False when both grains are fixed.
   SINKHOLE_DEM_INLINE bool pair_kinematics(ContactKinematics<Dim>& k, const VecD& d, double d2, double ri, double rj,
                                            double imi, double imj, const VecD& vi, const VecD& vj, const SpinD& wi,
                                            const SpinD& wj) const {
-    const double imsum = imi + imj;
-    if (imsum == 0.0) return false;
-    const double rs = ri + rj;
-    const double dist = std::sqrt(d2);
-    if (dist > 0.0) k.n = d * (1.0 / dist);
-    else k.n = VecD::UnitX();
-    k.overlap = rs - dist;
-    if constexpr (Law::uses_effective_radius) k.r_eff = ri * rj / rs;
-    k.m_eff = 1.0 / imsum;
-    k.lever_i = ri;
-    k.lever_j = rj;
-    k.inv_mass_i = imi;
-    k.inv_mass_j = imj;
-    const VecD vrel = (vi - vj) - spin_cross(SpinD(ri * wi + rj * wj), k.n);
-    k.vn = vrel.dot(k.n);
-    k.vt = vrel - k.vn * k.n;
-    if constexpr (Law::has_rolling) k.w_rel = wi - wj;
-    return true;
+    return grain_pair_kinematics<Law::uses_effective_radius, Law::has_rolling>(k, d, d2, ri, rj, imi, imj, vi, vj, wi, wj);
   }
 
   // Pairs across a wedge's rotationally periodic sides (serial, after the coloured loop): grain
@@ -502,7 +484,10 @@ private:
           const std::size_t s = c + static_cast<std::size_t>(q) * colours;
           EnergyTally dummy;
           EnergyTally& tally = Track ? slab_tally_[s] : dummy;
-          pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
+          if constexpr (!Track && batchable_law<Law>)
+            pair_rows_batched<Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt);
+          else
+            pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
         }
       }
       if (!walls_.empty()) {
@@ -593,6 +578,77 @@ private:
       f[i] += fi;
       t[i] += ti;
     }
+  }
+
+  // The fast path of the linear law without energy tracking (contact/linear_batch.hpp): the
+  // rows' pairs are sorted into batches of contacts (no branch on contact: a pair apart has its
+  // history cleared by a select), each batch is evaluated by the vectorized kernel, and its
+  // forces are added in batch order -- a fixed order per slab, so thread-count independent.
+  template <bool Periodic>
+  void pair_rows_batched(std::size_t begin, std::size_t end, double dt) {
+    const VecD* __restrict x = p_.position.data();
+    VecD* __restrict f = p_.force.data();
+    SpinD* __restrict t = p_.torque.data();
+    const double* __restrict r = p_.radius.data();
+    const std::uint32_t* __restrict off = nl_.offset.data();
+    const std::uint32_t* __restrict nb = nl_.neighbor.data();
+    History* __restrict hist = nl_.history.data();
+    const VecD period = nl_.period;
+    VecD half_period;
+    for (int a = 0; a < Dim; ++a)
+      half_period[a] = Periodic && period[a] > 0.0 ? 0.5 * period[a] : std::numeric_limits<double>::infinity();
+    const bool sqrt_mass = law_.normal.damping.mode() == ViscousDamping::Mode::restitution ||
+                           law_.tangential.damping.mode() == ViscousDamping::Mode::restitution;
+    ContactBatch<Dim> b;  // on the stack: one per thread
+    auto flush = [&]() {
+      if (sqrt_mass)
+        evaluate_linear_batch<true>(law_, b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist,
+                                    period, half_period, dt);
+      else
+        evaluate_linear_batch<false>(law_, b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist,
+                                     period, half_period, dt);
+      for (std::uint32_t c = 0; c < b.count; ++c) {
+        const std::uint32_t i = b.i[c], j = b.j[c];
+        for (int a = 0; a < Dim; ++a) {
+          hist[b.q[c]].t[a] = b.history[a][c];
+          f[i][a] += b.force[a][c];
+          f[j][a] -= b.force[a][c];
+        }
+        if constexpr (Dim == 3) {
+          for (int a = 0; a < 3; ++a) {
+            t[i][a] += b.torque_i[a][c];
+            t[j][a] += b.torque_j[a][c];
+          }
+        } else {
+          t[i] += b.torque_i[0][c];
+          t[j] += b.torque_j[0][c];
+        }
+      }
+      b.count = 0;
+    };
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t kb = off[i], ke = off[i + 1];
+      const VecD xi = x[i];
+      const double ri = r[i];
+      for (std::uint32_t q = kb; q < ke; ++q) {
+        const std::uint32_t j = nb[q];
+        VecD d = xi - x[j];
+        if constexpr (Periodic)  // minimum image (pairs are listed within half a period)
+          for (int a = 0; a < Dim; ++a) {
+            if (d[a] > half_period[a]) d[a] -= period[a];
+            else if (d[a] < -half_period[a]) d[a] += period[a];
+          }
+        const double rs = ri + r[j];
+        const bool touching = d.squaredNorm() < rs * rs;
+        hist[q].keep_if(touching);
+        b.i[b.count] = static_cast<std::uint32_t>(i);
+        b.j[b.count] = j;
+        b.q[b.count] = q;
+        b.count += touching ? 1u : 0u;
+        if (b.count == ContactBatch<Dim>::capacity) flush();
+      }
+    }
+    flush();
   }
 
   template <bool Track>

@@ -1,6 +1,8 @@
 #pragma once
 // The state of one contact as every law part sees it (grain-grain or grain-wall), and the
 // energy tally the laws fill when energy bookkeeping is on.
+#include <cmath>
+
 #include "../spin.hpp"
 
 // Hot contact-law functions are forced inline into the contact loop.
@@ -8,6 +10,16 @@
 #define SINKHOLE_DEM_INLINE inline __attribute__((always_inline))
 #else
 #define SINKHOLE_DEM_INLINE inline
+#endif
+
+// A loop the compiler is to vectorize (iterations independent): OpenMP simd when built with
+// OpenMP, else GCC's ivdep.
+#if defined(_OPENMP)
+#define SINKHOLE_DEM_OMP_SIMD _Pragma("omp simd")
+#elif defined(__GNUC__)
+#define SINKHOLE_DEM_OMP_SIMD _Pragma("GCC ivdep")
+#else
+#define SINKHOLE_DEM_OMP_SIMD
 #endif
 
 namespace sinkhole::dem {
@@ -28,6 +40,33 @@ struct ContactKinematics {
   double vn;           // normal relative velocity (v_rel . n; negative while approaching)
   Spin<Dim> w_rel;     // spin_i - spin_j (rolling laws use its rolling part)
 };
+
+/// Contact kinematics of grain i with a grain j whose centre is at x_i - d (|d|^2 = d2 <
+/// (r_i + r_j)^2), moving with vj, wj (what the contact loops of System fill; r_eff and w_rel
+/// only when the law reads them). False when both grains are fixed.
+template <bool EffectiveRadius, bool Rolling, int Dim>
+SINKHOLE_DEM_INLINE bool grain_pair_kinematics(ContactKinematics<Dim>& k, const Vec<Dim>& d, double d2, double ri,
+                                               double rj, double imi, double imj, const Vec<Dim>& vi,
+                                               const Vec<Dim>& vj, const Spin<Dim>& wi, const Spin<Dim>& wj) {
+  const double imsum = imi + imj;
+  if (imsum == 0.0) return false;
+  const double rs = ri + rj;
+  const double dist = std::sqrt(d2);
+  if (dist > 0.0) k.n = d * (1.0 / dist);
+  else k.n = Vec<Dim>::UnitX();
+  k.overlap = rs - dist;
+  if constexpr (EffectiveRadius) k.r_eff = ri * rj / rs;
+  k.m_eff = 1.0 / imsum;
+  k.lever_i = ri;
+  k.lever_j = rj;
+  k.inv_mass_i = imi;
+  k.inv_mass_j = imj;
+  const Vec<Dim> vrel = (vi - vj) - spin_cross(Spin<Dim>(ri * wi + rj * wj), k.n);
+  k.vn = vrel.dot(k.n);
+  k.vt = vrel - k.vn * k.n;
+  if constexpr (Rolling) k.w_rel = wi - wj;
+  return true;
+}
 
 /// Energies of one force evaluation (elastic: stored now; dissipated: during this step, J).
 struct EnergyTally {

@@ -55,6 +55,12 @@ struct ContactLaw {
       if constexpr (!std::is_same_v<typename Tangential::History, NoHistory>) t = -t;
       if constexpr (!std::is_same_v<typename Rolling::History, NoHistory>) r = -r;
     }
+    /// Clears the history unless `keep` (branch-free: a multiply by 0 or 1; histories are finite).
+    SINKHOLE_DEM_INLINE void keep_if(bool keep) {
+      const double s = keep ? 1.0 : 0.0;
+      if constexpr (!std::is_same_v<typename Tangential::History, NoHistory>) t *= s;
+      if constexpr (!std::is_same_v<typename Rolling::History, NoHistory>) r *= s;
+    }
   };
 
   /// Largest stiffness (N/m), for the time step dt = safety sqrt(m_min / k_max).

@@ -1,0 +1,153 @@
+// The batch kernel of the linear law (contact/linear_batch.hpp: System's fast path in AVX-512
+// builds) against the law's own per-contact evaluation, on random contacts: overlaps, relative
+// motions and stored springs such that some contacts stick and some slide, a few fixed grains,
+// periodic images, every damping mode and the tensile clip. Same formulas, so the same numbers to
+// round-off.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "sinkhole/dem.hpp"
+#include "helpers.hpp"
+
+using namespace sinkhole;
+using namespace sinkhole::dem;
+
+namespace linear_batch_test {
+
+template <int Dim>
+struct Worst {
+  double force = 0.0, torque = 0.0, history = 0.0;
+  int sliding = 0, sticking = 0, fixed = 0;
+};
+
+double component(double s, int) { return s; }
+double component(const Vec<3>& s, int a) { return s[a]; }
+
+// Largest |a - b| / scale over the random contacts, per output.
+template <int Dim>
+Worst<Dim> compare(const LinearLaw<Dim>& law, unsigned seed) {
+  using V = Vec<Dim>;
+  using S = Spin<Dim>;
+  using H = typename LinearLaw<Dim>::History;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double r0 = dem_test::r, dt = 1e-7, box = 20 * r0;
+  const int n = 5 * static_cast<int>(ContactBatch<Dim>::capacity);  // 2.5 batches of pairs
+  std::vector<V> x(n), v(n);
+  std::vector<S> w(n);
+  std::vector<double> rad(n), im(n);
+  V period = V::Constant(box), half = V::Constant(0.5 * box);
+  period[Dim - 1] = 0.0;  // the last axis is not periodic
+  half[Dim - 1] = std::numeric_limits<double>::infinity();
+  auto spin = [&](double s) {
+    if constexpr (Dim == 3) return S(s * u(rng), s * u(rng), s * u(rng));
+    else return S(s * u(rng));
+  };
+  for (int g = 0; g < n; g += 2) {  // pair (g, g+1): j overlapping i, sometimes across a side
+    rad[g] = r0 * (1.0 + 0.3 * u(rng));
+    rad[g + 1] = r0 * (1.0 + 0.3 * u(rng));
+    V dir;
+    for (int a = 0; a < Dim; ++a) dir[a] = u(rng);
+    dir.normalize();
+    const double dist = (rad[g] + rad[g + 1]) * (1.0 - 0.01 * (0.5 + 0.5 * u(rng)));
+    x[g] = V::Constant(0.5 * box);
+    x[g][0] = (g % 8 == 0) ? 0.2 * r0 : 0.5 * box;  // near x = 0: j's image is across the side
+    x[g + 1] = x[g] - dist * dir;
+    if (x[g + 1][0] < 0.0) x[g + 1][0] += box;
+    for (int a = 0; a < Dim; ++a) {
+      v[g][a] = 0.5 * u(rng);
+      v[g + 1][a] = 0.5 * u(rng);
+    }
+    w[g] = spin(500.0);
+    w[g + 1] = spin(500.0);
+    const double m = 2650.0 * sphere_volume(r0);
+    im[g] = (g % 10 == 4) ? 0.0 : 1.0 / m;
+    im[g + 1] = (g % 20 == 4) ? 0.0 : 1.0 / (m * (1.0 + 0.5 * u(rng)));
+  }
+  std::vector<H> hist(n / 2);
+  for (auto& h : hist)  // springs from 0 to beyond the Coulomb limit (mu fn / ks ~ 1e-6 m)
+    for (int a = 0; a < Dim; ++a) h.t[a] = 3e-6 * u(rng);
+
+  ContactBatch<Dim> batch;
+  Worst<Dim> worst;
+  const double fscale = law.normal.kn * 1e-5, tscale = fscale * r0, hscale = 1e-6;
+  for (std::uint32_t first = 0; first < static_cast<std::uint32_t>(n / 2); first += ContactBatch<Dim>::capacity) {
+    batch.count = 0;
+    for (std::uint32_t p = first; p < std::min<std::uint32_t>(n / 2, first + ContactBatch<Dim>::capacity); ++p) {
+      batch.i[batch.count] = 2 * p;
+      batch.j[batch.count] = 2 * p + 1;
+      batch.q[batch.count] = p;
+      ++batch.count;
+    }
+    const bool sqrt_mass = law.normal.damping.mode() == ViscousDamping::Mode::restitution ||
+                           law.tangential.damping.mode() == ViscousDamping::Mode::restitution;
+    if (sqrt_mass)
+      evaluate_linear_batch<true>(law, batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(),
+                                  period, half, dt);
+    else
+      evaluate_linear_batch<false>(law, batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(),
+                                   period, half, dt);
+    for (std::uint32_t c = 0; c < batch.count; ++c) {
+      const std::uint32_t i = batch.i[c], j = batch.j[c], q = batch.q[c];
+      V d = x[i] - x[j];
+      for (int a = 0; a < Dim; ++a) {
+        if (d[a] > half[a]) d[a] -= period[a];
+        else if (d[a] < -half[a]) d[a] += period[a];
+      }
+      ContactKinematics<Dim> k{};
+      V f = V::Zero();
+      S ti = zero_spin<Dim>(), tj = zero_spin<Dim>();
+      H h = hist[q];
+      if (grain_pair_kinematics<false, false>(k, d, d.squaredNorm(), rad[i], rad[j], im[i], im[j], v[i], v[j], w[i],
+                                               w[j])) {
+        EnergyTally e;
+        law.template evaluate<false>(k, h, dt, e, f, ti, tj);
+        const double fn = f.dot(k.n);
+        const double ft = (f - fn * k.n).norm();
+        (fn > 0.0 && ft >= law.tangential.mu * fn * (1.0 - 1e-9) ? worst.sliding : worst.sticking)++;
+      } else {
+        ++worst.fixed;
+      }
+      for (int a = 0; a < Dim; ++a) {
+        worst.force = std::max(worst.force, std::abs(batch.force[a][c] - f[a]) / fscale);
+        worst.history = std::max(worst.history, std::abs(batch.history[a][c] - h.t[a]) / hscale);
+      }
+      for (int a = 0; a < ContactBatch<Dim>::spin_dim; ++a) {
+        worst.torque = std::max(worst.torque, std::abs(batch.torque_i[a][c] - component(ti, a)) / tscale);
+        worst.torque = std::max(worst.torque, std::abs(batch.torque_j[a][c] - component(tj, a)) / tscale);
+      }
+    }
+  }
+  return worst;
+}
+
+template <int Dim>
+void check_all_damping_modes() {
+  for (int mode = 0; mode < 4; ++mode) {
+    LinearLaw<Dim> law = table_5_1_law<Dim>();
+    if (mode == 1) law = peers_law<Dim>();
+    if (mode >= 2) {
+      law.normal.damping = ViscousDamping::restitution(0.5);
+      law.tangential.damping = ViscousDamping::restitution(0.7);
+    }
+    law.normal.clip_tensile = mode == 3;
+    const Worst<Dim> e = compare<Dim>(law, 17u + static_cast<unsigned>(mode));
+    INFO("Dim ", Dim, " damping mode ", mode, ": ", e.sticking, " sticking, ", e.sliding, " sliding, ", e.fixed,
+         " fixed");
+    CHECK(e.sliding > 20);
+    CHECK(e.sticking > 20);
+    CHECK(e.fixed > 0);
+    CHECK(e.force < 1e-12);
+    CHECK(e.torque < 1e-12);
+    CHECK(e.history < 1e-12);
+  }
+}
+
+}  // namespace linear_batch_test
+
+TEST_CASE("linear_batch_kernel_matches_the_per_contact_law_2d") { linear_batch_test::check_all_damping_modes<2>(); }
+TEST_CASE("linear_batch_kernel_matches_the_per_contact_law_3d") { linear_batch_test::check_all_damping_modes<3>(); }
