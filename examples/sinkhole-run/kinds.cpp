@@ -9,6 +9,8 @@ scene::RunSummary run_supply_3d(const scene::Config&, const std::string&, scene:
 scene::RunSummary run_level_2d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_pipe_polar_2d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_axisym_3d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_level_3d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_axisym_level_3d(const scene::Config&, const std::string&, scene::RunOptions);
 
 const std::vector<Kind>& kinds() {
   static const std::vector<Kind> k{
@@ -19,6 +21,8 @@ const std::vector<Kind>& kinds() {
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_level_2d},
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_pipe_polar_2d, "polar"},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_axisym_3d, "axisymmetric"},
+      {3, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_level_3d},
+      {3, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_axisym_level_3d, "axisymmetric"},
   };
   return k;
 }

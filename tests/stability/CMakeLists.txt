@@ -26,6 +26,6 @@ if(TARGET sinkhole-run)
   set_tests_properties(stability_kill_resume_polar PROPERTIES LABELS "stability;no_asan" TIMEOUT 600)
   add_test(NAME stability_kill_resume_wedge
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:sinkhole-run>
-                   ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_wedge_work ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_wedge.toml)
+                   ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_wedge_work ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_wedge.toml 7.84e-4 0.01)
   set_tests_properties(stability_kill_resume_wedge PROPERTIES LABELS "stability;no_asan" TIMEOUT 600)
 endif()

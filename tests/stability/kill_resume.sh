@@ -4,9 +4,12 @@
 #   ref      uninterrupted, 1 thread;
 #   killed   SIGKILLed once its second checkpoint is on disk, then `--resume`d to the end;
 #   threads  uninterrupted, 2 threads.
-# Usage: kill_resume.sh SINKHOLE_RUN WORK SCENE
+# With RESERVOIR_AREA (m^2) and INTERVAL (s, darcy.interval) it also checks the falling water level
+# of the reference run (Eqs. 3.6/4.8, the level above the sand): at each exchange the level drops
+# by the previous interval's outflow over the area (0.1%: an interval is a whole number of steps).
+# Usage: kill_resume.sh SINKHOLE_RUN WORK SCENE [RESERVOIR_AREA INTERVAL]
 set -u
-exe=$1 work=$2 scene=$3
+exe=$1 work=$2 scene=$3 area=${4:-} interval=${5:-}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
 "$exe" "$scene" --out ref --threads 1 --quiet >ref.log 2>&1 || fail "the reference run failed: $(tail -3 ref.log)"
@@ -38,4 +41,12 @@ for run in killed threads; do
   diff <(strip ref/summary.json) <(strip "$run/summary.json") >/dev/null || { echo "FAIL: $run/summary.json differs"; diff <(strip ref/summary.json) <(strip "$run/summary.json") | head; status=1; }
 done
 ((status == 0)) && echo "kill/resume and 1 vs 2 threads: bit-identical ($(wc -l <ref/timeseries.csv) rows)"
+if [[ -n $area ]]; then
+  # columns: t, sand_rate, water_rate, water_level; the rate and level of a row are the last exchange's
+  awk -F, -v A="$area" -v dt="$interval" 'NR > 2 && $4 != h { n++; e = ((h - $4) * A - q * dt) / (q * dt); if (e < 0) e = -e;
+      if (e > worst) worst = e; drop += h - $4 }
+    NR > 1 { q = $3; h = $4 }
+    END { printf "water level: %d drops, %.3f mm in all, worst against outflow x interval / area %.2g\n", n, drop * 1e3, worst;
+          exit !(n >= 5 && worst < 1e-3) }' ref/timeseries.csv || { echo "FAIL: the water level does not follow the outflow"; status=1; }
+fi
 exit $status

@@ -55,7 +55,7 @@ inline Schema scene_schema() {
                        "solver-knob preset (scene/accuracy.hpp): the defaults of the keys marked 'preset'"));
   s.push_back(list_key("effects", "gravity,walls", effect_names(),
                        "effects instantiated at compile time; sinkhole-run offers 2D and 3D [gravity, walls], "
-                       "3D [gravity, walls, darcy, buoyancy], 3D [... , supply] on the Cartesian or the axisymmetric grid, 2D [... , supply, water-level] on the Cartesian or (pipe scenes) the Polar grid"));
+                       "3D [gravity, walls, darcy, buoyancy], 3D [... , supply] and [... , supply, water-level] on the Cartesian or the axisymmetric grid, 2D [... , supply, water-level] on the Cartesian or (pipe scenes) the Polar grid"));
   // ---- box ----
   s.push_back(quantity_key("box.width", dims::length, "", "container extent along x", 0, inf, false));
   s.push_back(quantity_key("box.depth", dims::length, "0 m", "container extent along y (3D; required > 0 there)", 0, inf));
