@@ -296,6 +296,20 @@ private:
   std::string pending_error_;
 
   std::size_t blocks() const { return (p_.size() + block - 1) / block; }
+  // Half the period along each periodic axis, infinite along the others.
+  VecD half_periods() const {
+    VecD h;
+    for (int a = 0; a < Dim; ++a)
+      h[a] = nl_.period[a] > 0.0 ? 0.5 * nl_.period[a] : std::numeric_limits<double>::infinity();
+    return h;
+  }
+  // The minimum image of a separation (pairs are listed within half a period).
+  static SINKHOLE_DEM_INLINE void minimum_image(VecD& d, const VecD& period, const VecD& half) {
+    for (int a = 0; a < Dim; ++a) {
+      if (d[a] > half[a]) d[a] -= period[a];
+      else if (d[a] < -half[a]) d[a] += period[a];
+    }
+  }
   static double sign_of(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
 
   void check_dt() {
@@ -524,10 +538,7 @@ private:
     const std::uint32_t* __restrict off = nl_.offset.data();
     const std::uint32_t* __restrict nb = nl_.neighbor.data();
     History* __restrict hist = nl_.history.data();
-    const VecD period = nl_.period;
-    VecD half_period;
-    for (int a = 0; a < Dim; ++a)
-      half_period[a] = period[a] > 0.0 ? 0.5 * period[a] : std::numeric_limits<double>::infinity();
+    const VecD period = nl_.period, half_period = half_periods();
     ContactKinematics<Dim> k{};
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t kb = off[i], ke = off[i + 1];
@@ -542,11 +553,7 @@ private:
       for (std::uint32_t q = kb; q < ke; ++q) {
         const std::uint32_t j = nb[q];
         VecD d = xi - x[j];
-        if constexpr (Periodic)  // minimum image (pairs are listed within half a period)
-          for (int a = 0; a < Dim; ++a) {
-            if (d[a] > half_period[a]) d[a] -= period[a];
-            else if (d[a] < -half_period[a]) d[a] += period[a];
-          }
+        if constexpr (Periodic) minimum_image(d, period, half_period);
         const double rj = r[j];
         const double rs = ri + rj;
         const double d2 = d.squaredNorm();
@@ -593,10 +600,7 @@ private:
     const std::uint32_t* __restrict off = nl_.offset.data();
     const std::uint32_t* __restrict nb = nl_.neighbor.data();
     History* __restrict hist = nl_.history.data();
-    const VecD period = nl_.period;
-    VecD half_period;
-    for (int a = 0; a < Dim; ++a)
-      half_period[a] = Periodic && period[a] > 0.0 ? 0.5 * period[a] : std::numeric_limits<double>::infinity();
+    const VecD period = nl_.period, half_period = half_periods();
     const bool sqrt_mass = law_.normal.damping.mode() == ViscousDamping::Mode::restitution ||
                            law_.tangential.damping.mode() == ViscousDamping::Mode::restitution;
     ContactBatch<Dim> b;  // on the stack: one per thread
@@ -633,11 +637,7 @@ private:
       for (std::uint32_t q = kb; q < ke; ++q) {
         const std::uint32_t j = nb[q];
         VecD d = xi - x[j];
-        if constexpr (Periodic)  // minimum image (pairs are listed within half a period)
-          for (int a = 0; a < Dim; ++a) {
-            if (d[a] > half_period[a]) d[a] -= period[a];
-            else if (d[a] < -half_period[a]) d[a] += period[a];
-          }
+        if constexpr (Periodic) minimum_image(d, period, half_period);
         const double rs = ri + r[j];
         const bool touching = d.squaredNorm() < rs * rs;
         hist[q].keep_if(touching);
