@@ -12,10 +12,10 @@ using namespace sinkhole::dem;
 namespace {
 
 template <int Dim>
-System<Dim> agitated_bed(int threads, bool periodic_vertical) {
+System<Dim> agitated_bed(int threads, bool periodic_vertical, bool track_energy) {
   SystemSettings s;
   s.threads = threads;
-  s.track_energy = true;
+  s.track_energy = track_energy;  // without: the batched contact loop of an AVX-512 build
   const double r = 0.75e-3;
   const int side = Dim == 2 ? 40 : 12;
   const double spacing = 2.05 * r;
@@ -53,9 +53,9 @@ bool bit_equal(const std::vector<V>& a, const std::vector<V>& b) {
 }
 
 template <int Dim>
-void check_one_vs_two_threads(bool periodic_vertical) {
-  auto s1 = agitated_bed<Dim>(1, periodic_vertical);
-  auto s2 = agitated_bed<Dim>(2, periodic_vertical);
+void check_one_vs_two_threads(bool periodic_vertical, bool track_energy = true) {
+  auto s1 = agitated_bed<Dim>(1, periodic_vertical, track_energy);
+  auto s2 = agitated_bed<Dim>(2, periodic_vertical, track_energy);
   REQUIRE(s1.size() > 1000);  // above the serial threshold: the parallel path runs
   Gravity<Dim> g;
   for (int k = 0; k < 150; ++k) {
@@ -73,6 +73,7 @@ void check_one_vs_two_threads(bool periodic_vertical) {
   CHECK(bit_equal(s1.particles().velocity, s2.particles().velocity));
   CHECK(bit_equal(s1.particles().spin, s2.particles().spin));
   CHECK(bit_equal(s1.particles().force, s2.particles().force));
+  if (!track_energy) return;
   const Energy e1 = s1.energy(), e2 = s2.energy();
   CHECK(e1.dissipated_friction == e2.dissipated_friction);
   CHECK(e1.dissipated_local == e2.dissipated_local);
@@ -84,3 +85,7 @@ void check_one_vs_two_threads(bool periodic_vertical) {
 TEST_CASE("one_and_two_threads_give_bit_identical_trajectories_3d") { check_one_vs_two_threads<3>(false); }
 TEST_CASE("one_and_two_threads_give_bit_identical_trajectories_2d") { check_one_vs_two_threads<2>(false); }
 TEST_CASE("one_and_two_threads_bit_identical_with_periodic_vertical_side") { check_one_vs_two_threads<3>(true); }
+TEST_CASE("one_and_two_threads_bit_identical_without_energy_tracking") {
+  check_one_vs_two_threads<3>(false, false);
+  check_one_vs_two_threads<2>(false, false);
+}
