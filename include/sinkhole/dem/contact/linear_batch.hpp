@@ -3,10 +3,9 @@
 // law) evaluated for a batch of grain-grain contacts at once, branch-free, so that the compiler
 // turns the loop into SIMD code (OpenMP simd): the contact loop's fast path when no energy is
 // tracked. The formulas are those of linear_normal.hpp and tangential_slider.hpp, in the same
-// order of operations; every `if` there is a select here (both sides computed, so that no
-// arithmetic is conditional: speculating it is what a vectorizer may not do under
-// -ftrapping-math) (tests/dem/test_linear_batch.cpp
+// order of operations; every `if` there is a select here (tests/dem/test_linear_batch.cpp
 // checks the two against each other on random contacts, sliding and sticking, fixed grains).
+// Needs -fno-math-errno: with errno, sqrt is a branch and the loop does not vectorize.
 //
 // A batch lists contacts (pairs whose spheres overlap) by grain indices i, j and history slot
 // q; the kernel reads positions, velocities, spins, radii and inverse masses through those
