@@ -6,3 +6,6 @@ if(SINKHOLE_BUILD_TESTS)
   add_test(NAME accuracy_cost_quick COMMAND accuracy_cost --quick --only analytical,darcy --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
   set_tests_properties(accuracy_cost_quick PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+# the guo-run4 rows (guo_knobs.hpp) use the scene of the coupling validation
+target_include_directories(accuracy_cost PRIVATE ${PROJECT_SOURCE_DIR}/tests/coupling)
+target_compile_definitions(accuracy_cost PRIVATE SINKHOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -25,6 +25,8 @@ namespace sinkhole::accuracy_cost {
 struct KnobOptions {
   std::filesystem::path out_dir = "results/accuracy_cost";
   bool quick = false;
+  int threads = 1;          // OpenMP threads of the guo-run4 rows (guo_knobs.hpp)
+  double guo_window = 0.0;  // s, the guo-run4 rows' window; 0 = 0.05 (quick: 0.01)
   double min_time() const { return quick ? 0.002 : 0.02; }  // seconds per timing trial (5 trials)
 };
 

@@ -5,6 +5,7 @@
 // The DEM and coupled rows share one settled bed (reference_bed.hpp), made once per run.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "coupled_knobs.hpp"
 #include "darcy_knobs.hpp"
 #include "dem_knobs.hpp"
+#include "guo_knobs.hpp"
 
 int main(int argc, char** argv) {
   namespace ac = sinkhole::accuracy_cost;
@@ -23,28 +25,31 @@ int main(int argc, char** argv) {
   // Groups: a name selects all its knobs ("dem"), a dashed name one knob ("dem-skin").
   const std::set<std::string> all{"analytical", "darcy", "dem", "dem-dt", "dem-stiffness", "dem-skin", "coupled",
                                   "presets", "coupled-interval", "coupled-porosity", "coupled-tolerance",
-                                  "coupled-grain-size"};
+                                  "coupled-grain-size", "guo"};
   std::set<std::string> only{"analytical", "darcy", "dem", "coupled"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") opt.quick = true;
     else if (a == "--out" && i + 1 < argc) opt.out_dir = argv[++i];
+    else if (a == "--threads" && i + 1 < argc) opt.threads = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--guo-window" && i + 1 < argc) opt.guo_window = std::atof(argv[++i]);
     else if (a == "--only" && i + 1 < argc) {
       only.clear();
       std::stringstream ss(argv[++i]);
       for (std::string g; std::getline(ss, g, ',');) {
         if (!all.count(g)) {
           std::cerr << "accuracy_cost: unknown group '" << g << "' in --only (analytical, darcy, dem, dem-dt, dem-stiffness, "
-                       "dem-skin, coupled, presets, coupled-interval, coupled-porosity, coupled-tolerance, coupled-grain-size)\n";
+                       "dem-skin, coupled, presets, coupled-interval, coupled-porosity, coupled-tolerance, coupled-grain-size, guo)\n";
           return 2;
         }
         only.insert(g);
       }
     } else if (a == "--help" || a == "-h") {
-      std::cout << "usage: accuracy_cost [--quick] [--only GROUP,...] [--out DIR]\n"
+      std::cout << "usage: accuracy_cost [--quick] [--only GROUP,...] [--out DIR] [--threads N] [--guo-window T]\n"
                    "  groups: analytical, darcy, dem (dem-dt, dem-stiffness, dem-skin),\n"
                    "          coupled (presets, coupled-interval, coupled-porosity, coupled-tolerance,\n"
-                   "          coupled-grain-size)\n"
+                   "          coupled-grain-size), guo (opt-in: guo-run4's stiffness and step rows,\n"
+                   "          about 50 min of one core; --threads N, --guo-window T seconds, default 0.05)\n"
                    "  writes one CSV per knob (method, knob_value, error, reference, wall_seconds, work_units)\n"
                    "  under DIR (default results/accuracy_cost); --quick: fewer points, shorter timing and window\n";
       return 0;
@@ -67,6 +72,7 @@ int main(int argc, char** argv) {
   try {
     group("analytical", [&] { return ac::run_analytical_knobs(opt); });
     group("darcy", [&] { return ac::run_darcy_knobs(opt); });
+    group("guo", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_stiffness(opt)}; });
     const char* bed_groups[] = {"dem-dt", "dem-stiffness", "dem-skin", "presets", "coupled-interval", "coupled-porosity",
                                 "coupled-tolerance", "coupled-grain-size"};
     if (std::any_of(std::begin(bed_groups), std::end(bed_groups), selected)) {

@@ -49,6 +49,7 @@ struct Params {
   double cell = 2.5e-3;       // m, Darcy cell (12 x 10 x 12)
   int threads = 1;
   std::string data;           // the start state (.data or .data.gz); empty = the committed S1 bed
+  double nudge = 0.0;         // m: the middle grain moved along x (a chaos-floor run)
 };
 
 /// The committed start state (decompressed through gzip).
@@ -66,6 +67,7 @@ inline io::LammpsData read_start_state(const std::string& path) {
 
 struct Sample {
   double t = 0, eroded = 0, sand_rate = 0, water_rate = 0, max_re = 0, kinetic = 0;
+  double erosion_angle = std::nan("");  // deg, when the boundary can be fitted
   std::size_t grains = 0, supplied_in_domain = 0;
 };
 
@@ -82,9 +84,11 @@ public:
     dem::SystemSettings ss;
     ss.threads = P.threads;
     ss.local_damping = 0.1;
+    ss.safety = P.safety;  // a chosen step: the guard still refuses above the limit
     sys_ = std::make_unique<dem::System<3>>(law, law, dem::Domain<3>{}, ss);
     for (std::size_t i = 0; i < data.size(); ++i)
-      sys_->add_grain({data.x[i], data.y[i], data.z[i]}, 0.5 * data.diameter[i], data.density[i]);
+      sys_->add_grain({data.x[i] + (i == data.size() / 2 ? P.nudge : 0.0), data.y[i], data.z[i]}, 0.5 * data.diameter[i],
+                      data.density[i]);
     sys_->add_wall(dem::Wall<3>::plane({0, 0, 0}, {0, 0, 1}));
     sys_->add_wall(dem::Wall<3>::plane_with_orifice({0, 0, 0}, {1, 0, 0}, {0, y_o, z_o}, {dem::DefectShape::square, D},
                                                     {0, 1, 0}));
@@ -179,10 +183,11 @@ public:
   void write_csv(const std::string& path) const {
     std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), std::fclose);
     require(f != nullptr, "guo-run4: cannot write " + path);
-    std::fprintf(f.get(), "time_s,eroded_solid_m3,sand_rate_solid_m3_s,water_rate_m3_s,max_re,kinetic_J,grains,supplied_in_domain\n");
+    std::fprintf(f.get(), "time_s,eroded_solid_m3,sand_rate_solid_m3_s,water_rate_m3_s,max_re,kinetic_J,grains,supplied_in_domain,"
+                          "erosion_angle_deg\n");
     for (const auto& s : samples_)
-      std::fprintf(f.get(), "%.6g,%.9g,%.6g,%.6g,%.4g,%.6g,%zu,%zu\n", s.t, s.eroded, s.sand_rate, s.water_rate, s.max_re,
-                   s.kinetic, s.grains, s.supplied_in_domain);
+      std::fprintf(f.get(), "%.6g,%.9g,%.6g,%.6g,%.4g,%.6g,%zu,%zu,%.4g\n", s.t, s.eroded, s.sand_rate, s.water_rate, s.max_re,
+                   s.kinetic, s.grains, s.supplied_in_domain, s.erosion_angle);
   }
 
   /// Grains as "x y z tag" (m; tag 0 original, 1 supplied) for a snapshot figure.
@@ -220,6 +225,7 @@ private:
     s.kinetic = e.kinetic_translational + e.kinetic_rotational;
     s.grains = sys_->size();
     for (auto t : sys_->particles().tag) s.supplied_in_domain += t == dem::GrainTag::supplied;
+    if (auto a = erosion_angle()) s.erosion_angle = *a;
     samples_.push_back(s);
   }
 };

@@ -4,12 +4,15 @@
 // reported as doctest warnings (WARN: printed, not failing); the CHECKs are what any run must give.
 // Defaults are the Table 5.1 settings over 2.5 s with the window [1.5, 2.5] s; the environment
 // overrides them for shorter or softer runs (docs/validation.md says which were run):
-//   SINKHOLE_GUO_STIFFNESS (N/m), SINKHOLE_GUO_SECONDS, SINKHOLE_GUO_DRY_SECONDS,
+//   SINKHOLE_GUO_STIFFNESS (N/m), SINKHOLE_GUO_SAFETY (dt / sqrt(m/k)), SINKHOLE_GUO_THREADS,
+//   SINKHOLE_GUO_SECONDS, SINKHOLE_GUO_DRY_SECONDS,
 //   SINKHOLE_GUO_WINDOW ("t0,t1" s), SINKHOLE_GUO_OUT (folder; default <source>/results).
 // Writes <out>/guo-run4{,-dry}/timeseries.csv, grains.txt (x y z tag) and summary.txt.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -31,16 +34,26 @@ Outcome run_one(bool wet, double seconds, double t0, double t1, const std::strin
   guo::Params P;
   P.wet = wet;
   P.stiffness = env("SINKHOLE_GUO_STIFFNESS", 1e8);
+  P.safety = env("SINKHOLE_GUO_SAFETY", 0.2);
+  P.threads = static_cast<int>(env("SINKHOLE_GUO_THREADS", 1));
   guo::Run run(P);
   const auto a = std::chrono::steady_clock::now();
-  run.advance(seconds, 0.01);
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count(); };
+  std::filesystem::create_directories(out);
+  // in chunks of 0.05 s: a progress line, and the time series so far on disk (a killed run keeps it)
+  for (double done = 0.0; done < seconds - 1e-9;) {
+    const double chunk = std::min(0.05, seconds - done);
+    run.advance(chunk, 0.01);
+    done += chunk;
+    run.write_csv(out + "/timeseries.csv");
+    std::fprintf(stderr, "guo-run4 %s: %.3f / %.3f s simulated, %.0f s wall, ETA %.0f s, eroded %.3g m^3\n", wet ? "wet" : "dry",
+                 done, seconds, wall(), wall() * (seconds - done) / done, run.system().eroded_volume());
+  }
   Outcome o;
-  o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  o.wall = wall();
   std::tie(o.sand, o.water) = run.rates(t0, t1);
   if (auto ang = run.erosion_angle()) o.angle = *ang;
   if (wet) o.max_re = run.fluid()->max_reynolds();
-  std::filesystem::create_directories(out);
-  run.write_csv(out + "/timeseries.csv");
   run.write_grains(out + "/grains.txt");
   std::ofstream s(out + "/summary.txt");
   s << "stiffness_N_m " << P.stiffness << "\ndt_s " << run.time_step() << "\nsimulated_s " << seconds << "\nwindow_s " << t0

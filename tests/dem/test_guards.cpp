@@ -149,3 +149,27 @@ TEST_CASE("time_step_guard_rechecks_when_a_lighter_grain_or_stiffer_law_arrives"
   sys2.set_law(stiff);
   CHECK_THROWS_WITH_AS(sys2.step(g), doctest::Contains("stability limit"), Error);
 }
+
+TEST_CASE("time_step_guard_warns_once_per_step_not_at_every_recheck") {
+  // a supply layer re-inserts grains every few steps: each insertion re-checks dt, but the same
+  // dt / limit must not warn again (a long run's log would be that one line, thousands of times)
+  auto sys = row<3>();
+  std::ostringstream captured;
+  std::streambuf* old = std::cerr.rdbuf(captured.rdbuf());
+  sys.set_time_step(0.5 * sys.stability_limit());
+  const auto once = captured.str().size();
+  Gravity<3> g;
+  for (int k = 0; k < 3; ++k) {
+    sys.add_grain(Vec<3>(0.01 * k, 0.0, 0.02), r, 2650.0);  // same mass: same limit
+    sys.step(g);
+  }
+  const auto after_same = captured.str().size();
+  sys.add_grain(Vec<3>(0.0, 0.01, 0.02), 0.8 * r, 2650.0);  // lighter: dt is now 0.70 of the limit
+  sys.step(g);
+  const std::string all = captured.str();
+  std::cerr.rdbuf(old);
+  CHECK(once > 0);
+  CHECK(after_same == once);
+  CHECK(all.size() > after_same);  // a new, larger ratio warns again
+  CHECK(all.find(" is 0.69") != std::string::npos);
+}

@@ -283,6 +283,7 @@ private:
   bool dirty_ = true;
   bool forces_valid_ = false;
   bool dt_checked_ = false;
+  double warned_ratio_ = 0.0;  // dt / limit of the last warning: warn once, not at every re-check
   double max_disp2_ = std::numeric_limits<double>::infinity();
   Energy ledger_;
   std::vector<EnergyTally> slab_tally_;
@@ -314,7 +315,12 @@ private:
 
   void check_dt() {
     const double m = min_movable_mass();
-    if (m > 0.0) check_time_step(dt_, m, max_stiffness(), settings_.safety);
+    if (m > 0.0) {
+      const double ratio = dt_ / dem::stability_limit(m, max_stiffness());
+      if (check_time_step(dt_, m, max_stiffness(), settings_.safety, ratio > warned_ratio_ * (1 + 1e-9)) ==
+          TimeStepCheck::above_safety)
+        warned_ratio_ = std::max(warned_ratio_, ratio);
+    }
     dt_checked_ = true;
   }
 

@@ -1,0 +1,95 @@
+#pragma once
+// Accuracy-versus-cost rows of guo-run4 itself (issues 5 and 7): contact stiffness and time-step
+// safety against the Table 5.1 settings (kn = ks = 1e8 N/m, dt = 0.2 sqrt(m/k)), every run started
+// from the same settled 7,247-grain bed (tests/coupling/guo_run4.hpp: the S1 bed of the peers),
+// wet (Darcy-consistent drag + buoyancy, water 20 mm above the sand, supply layer), over the
+// common window [0, T] after the orifice opens:
+//   guo_stiffness   method stiffness_sand / stiffness_water: kn = ks at safety 0.2;
+//                   safety0.5_sand / _water: the same stiffnesses at safety 0.5;
+//                   chaos_floor_sand / _water: the 1e7 N/m run with one grain moved by 1 nm
+//                   (what the window can resolve at all).
+// Error: |Q - Q_ref| / Q_ref, Q the sand rate (least-squares slope of the eroded solid volume
+// over [T/5, T]) and the mean orifice water inflow; the issue admits a softer or longer step for
+// the long guo-run4 run only where the sand rate stays within 5% of the reference here.
+// Opt-in (`--only guo`): about 50 min of one core at T = 0.05 s (the 1e8 N/m reference alone is
+// 1.15e6 steps). `--threads N` runs each row on N OpenMP threads (bit-identical results).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analytical_knobs.hpp"
+#include "dem_knobs.hpp"
+#include "guo_run4.hpp"
+
+namespace sinkhole::accuracy_cost {
+
+struct GuoRow {
+  double sand = 0, water = 0, wall = 0, eroded = 0;
+  std::size_t steps = 0;
+};
+
+inline GuoRow run_guo(double stiffness, double safety, double window, int threads, double nudge = 0.0) {
+  guo::Params P;
+  P.stiffness = stiffness;
+  P.safety = safety;
+  P.threads = threads;
+  P.nudge = nudge;
+  guo::Run run(P);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double every = window / 20;
+  run.advance(window, every);
+  GuoRow r;
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::tie(r.sand, r.water) = run.rates(window / 5, window);
+  r.eroded = run.system().eroded_volume();
+  r.steps = static_cast<std::size_t>(std::lround(window / run.time_step()));
+  std::printf("  guo-run4 kn %.3g N/m, safety %.2g%s: sand %.5g m^3/s, water %.5g m^3/s, eroded %.0f grains, %.0f s wall\n",
+              stiffness, safety, nudge != 0.0 ? " (nudged)" : "", r.sand, r.water, r.eroded / (constants::pi * 1.5e-3 * 1.5e-3 * 1.5e-3 / 6),
+              r.wall);
+  std::fflush(stdout);
+  return r;
+}
+
+inline std::filesystem::path sweep_guo_stiffness(const KnobOptions& opt) {
+  const double window = opt.guo_window > 0 ? opt.guo_window : (opt.quick ? 0.01 : 0.05);
+  const double ref_k = opt.quick ? 1e7 : 1e8;  // quick: a smoke run of the machinery, not the map
+  const std::vector<double> soft = opt.quick ? std::vector<double>{1e6} : std::vector<double>{3e7, 1e7, 3e6, 1e6};
+  const std::vector<double> big_step = opt.quick ? std::vector<double>{} : std::vector<double>{1e8, 3e7, 1e7, 3e6, 1e6};
+  char window_text[260];
+  std::snprintf(window_text, sizeof window_text,
+                "window: the orifice opens at t = 0, run %.3g s, sand rate = slope of the eroded volume over [%.3g, %.3g] s, "
+                "water rate = mean orifice inflow of the samples there", window, window / 5, window);
+  CsvWriter q(opt, "guo_stiffness",
+              {"knob: contact stiffness kn = ks (N/m) at dt = 0.2 sqrt(m/k) (method stiffness_*) and at 0.5 sqrt(m/k) "
+               "(safety0.5_*)",
+               "case: guo-run4 (tests/coupling/guo_run4.hpp): the S1 bed of 7,247 grains of 1.5 mm, 10 mm lateral orifice, "
+               "water 20 mm above the sand, k0 = 0.025 m/s, DarcyConsistent drag + buoyancy, supply layer, Table 5.1 law",
+               window_text,
+               "error: |Q - Q_ref| / Q_ref for the sand rate (_sand, solid volume) and the water rate (_water); reference: "
+               "Table 5.1, kn = 1e8 N/m at safety 0.2",
+               "wall_seconds: wall seconds of the run (threads as given); work_units: time steps"});
+  const GuoRow ref = run_guo(ref_k, 0.2, window, opt.threads);
+  auto rows = [&](const std::string& method, double k, const GuoRow& r) {
+    q.row(method + "_sand", k, relative_error(r.sand, ref.sand), ref.sand, r.wall, static_cast<double>(r.steps));
+    q.row(method + "_water", k, relative_error(r.water, ref.water), ref.water, r.wall, static_cast<double>(r.steps));
+  };
+  // the floor: a soft row (1e7 N/m, a third of the reference's cost) against itself nudged
+  const double floor_k = opt.quick ? 1e6 : 1e7;
+  GuoRow base;
+  rows("stiffness", ref_k, ref);
+  for (double k : soft) {
+    const GuoRow r = run_guo(k, 0.2, window, opt.threads);
+    rows("stiffness", k, r);
+    if (k == floor_k) base = r;
+  }
+  for (double k : big_step) rows("safety0.5", k, run_guo(k, 0.5, window, opt.threads));
+  const GuoRow nudged = run_guo(floor_k, 0.2, window, opt.threads, 1e-9);
+  q.row("chaos_floor_sand", floor_k, relative_error(nudged.sand, base.sand), base.sand, nudged.wall, static_cast<double>(nudged.steps));
+  q.row("chaos_floor_water", floor_k, relative_error(nudged.water, base.water), base.water, nudged.wall,
+        static_cast<double>(nudged.steps));
+  return q.path();
+}
+
+}  // namespace sinkhole::accuracy_cost
