@@ -7,12 +7,14 @@
 //   guo_stiffness   method stiffness_sand / stiffness_water: kn = ks at safety 0.2;
 //                   safety0.5_sand / _water: the same stiffnesses at safety 0.5;
 //                   chaos_floor_sand / _water: the 1e7 N/m run with one grain moved by 1 nm
-//                   (what the window can resolve at all).
+//                   (what the window can resolve at all)            (group guo-stiffness)
+//   guo_time_step   the safety factor 0.3 ... 0.9 at kn = 1e8 N/m    (group guo-dt)
 // Error: |Q - Q_ref| / Q_ref, Q the sand rate (least-squares slope of the eroded solid volume
 // over [T/5, T]) and the mean orifice water inflow; the issue admits a softer or longer step for
 // the long guo-run4 run only where the sand rate stays within 5% of the reference here.
-// Opt-in (`--only guo`): about 50 min of one core at T = 0.05 s (the 1e8 N/m reference alone is
-// 1.15e6 steps). `--threads N` runs each row on N OpenMP threads (bit-identical results).
+// Opt-in (`--only guo`, or one of its two groups): about 40 + 30 min of one core at T = 0.05 s
+// (the 1e8 N/m reference alone is 1.15e6 steps, about 12 min). `--threads N` runs each row on N
+// OpenMP threads (bit-identical results).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -52,43 +54,67 @@ inline GuoRow run_guo(double stiffness, double safety, double window, int thread
   return r;
 }
 
+/// The common window and case lines of both guo CSVs.
+inline double guo_window(const KnobOptions& opt) { return opt.guo_window > 0 ? opt.guo_window : (opt.quick ? 0.01 : 0.05); }
+inline std::vector<std::string> guo_comments(const std::string& knob, double window, double ref_k) {
+  char w[260], e[200];
+  std::snprintf(w, sizeof w,
+                "window: the orifice opens at t = 0, run %.3g s, sand rate = slope of the eroded volume over [%.3g, %.3g] s, "
+                "water rate = mean orifice inflow of the samples there", window, window / 5, window);
+  std::snprintf(e, sizeof e, "error: |Q - Q_ref| / Q_ref for the sand rate (_sand, solid volume) and the water rate (_water); "
+                             "reference: kn = %.3g N/m at safety 0.2", ref_k);
+  return {knob,
+          "case: guo-run4 (tests/coupling/guo_run4.hpp): the S1 bed of 7,247 grains of 1.5 mm, 10 mm lateral orifice, "
+          "water 20 mm above the sand, k0 = 0.025 m/s, DarcyConsistent drag + buoyancy, supply layer, Table 5.1 law",
+          w, e, "wall_seconds: wall seconds of the run (threads as given); work_units: time steps"};
+}
+/// A sand and a water row of run r against ref.
+inline void guo_rows(CsvWriter& q, const std::string& method, double knob, const GuoRow& r, const GuoRow& ref) {
+  q.row(method + "_sand", knob, relative_error(r.sand, ref.sand), ref.sand, r.wall, static_cast<double>(r.steps));
+  q.row(method + "_water", knob, relative_error(r.water, ref.water), ref.water, r.wall, static_cast<double>(r.steps));
+}
+
+/// Stiffness kn = ks at safety 0.2 and 0.5 against Table 5.1, and the chaos floor.
 inline std::filesystem::path sweep_guo_stiffness(const KnobOptions& opt) {
-  const double window = opt.guo_window > 0 ? opt.guo_window : (opt.quick ? 0.01 : 0.05);
+  const double window = guo_window(opt);
   const double ref_k = opt.quick ? 1e7 : 1e8;  // quick: a smoke run of the machinery, not the map
   const std::vector<double> soft = opt.quick ? std::vector<double>{1e6} : std::vector<double>{3e7, 1e7, 3e6, 1e6};
   const std::vector<double> big_step = opt.quick ? std::vector<double>{} : std::vector<double>{1e8, 3e7, 1e7, 3e6, 1e6};
-  char window_text[260];
-  std::snprintf(window_text, sizeof window_text,
-                "window: the orifice opens at t = 0, run %.3g s, sand rate = slope of the eroded volume over [%.3g, %.3g] s, "
-                "water rate = mean orifice inflow of the samples there", window, window / 5, window);
   CsvWriter q(opt, "guo_stiffness",
-              {"knob: contact stiffness kn = ks (N/m) at dt = 0.2 sqrt(m/k) (method stiffness_*) and at 0.5 sqrt(m/k) "
-               "(safety0.5_*)",
-               "case: guo-run4 (tests/coupling/guo_run4.hpp): the S1 bed of 7,247 grains of 1.5 mm, 10 mm lateral orifice, "
-               "water 20 mm above the sand, k0 = 0.025 m/s, DarcyConsistent drag + buoyancy, supply layer, Table 5.1 law",
-               window_text,
-               "error: |Q - Q_ref| / Q_ref for the sand rate (_sand, solid volume) and the water rate (_water); reference: "
-               "Table 5.1, kn = 1e8 N/m at safety 0.2",
-               "wall_seconds: wall seconds of the run (threads as given); work_units: time steps"});
+              guo_comments("knob: contact stiffness kn = ks (N/m) at dt = 0.2 sqrt(m/k) (method stiffness_*) and at "
+                           "0.5 sqrt(m/k) (safety0.5_*)", window, ref_k));
   const GuoRow ref = run_guo(ref_k, 0.2, window, opt.threads);
-  auto rows = [&](const std::string& method, double k, const GuoRow& r) {
-    q.row(method + "_sand", k, relative_error(r.sand, ref.sand), ref.sand, r.wall, static_cast<double>(r.steps));
-    q.row(method + "_water", k, relative_error(r.water, ref.water), ref.water, r.wall, static_cast<double>(r.steps));
-  };
   // the floor: a soft row (1e7 N/m, a third of the reference's cost) against itself nudged
   const double floor_k = opt.quick ? 1e6 : 1e7;
   GuoRow base;
-  rows("stiffness", ref_k, ref);
+  guo_rows(q, "stiffness", ref_k, ref, ref);
   for (double k : soft) {
     const GuoRow r = run_guo(k, 0.2, window, opt.threads);
-    rows("stiffness", k, r);
+    guo_rows(q, "stiffness", k, r, ref);
     if (k == floor_k) base = r;
   }
-  for (double k : big_step) rows("safety0.5", k, run_guo(k, 0.5, window, opt.threads));
-  const GuoRow nudged = run_guo(floor_k, 0.2, window, opt.threads, 1e-9);
-  q.row("chaos_floor_sand", floor_k, relative_error(nudged.sand, base.sand), base.sand, nudged.wall, static_cast<double>(nudged.steps));
-  q.row("chaos_floor_water", floor_k, relative_error(nudged.water, base.water), base.water, nudged.wall,
-        static_cast<double>(nudged.steps));
+  for (double k : big_step) guo_rows(q, "safety0.5", k, run_guo(k, 0.5, window, opt.threads), ref);
+  guo_rows(q, "chaos_floor", floor_k, run_guo(floor_k, 0.2, window, opt.threads, 1e-9), base);
+  return q.path();
+}
+
+/// The time-step safety factor at Table 5.1's stiffness (the projection's largest accurate step,
+/// issue 5); a step the contact network cannot take is reported, not written as a row.
+inline std::filesystem::path sweep_guo_time_step(const KnobOptions& opt) {
+  const double window = guo_window(opt);
+  const double k = opt.quick ? 1e6 : 1e8;
+  const std::vector<double> factors = opt.quick ? std::vector<double>{0.5} : std::vector<double>{0.3, 0.5, 0.7, 0.9};
+  CsvWriter q(opt, "guo_time_step",
+              guo_comments("knob: time-step safety factor dt / sqrt(m/k) at kn = ks = " + std::to_string(k) + " N/m", window, k));
+  const GuoRow ref = run_guo(k, 0.2, window, opt.threads);
+  guo_rows(q, "safety", 0.2, ref, ref);
+  for (double f : factors) {
+    try {
+      guo_rows(q, "safety", f, run_guo(k, f, window, opt.threads), ref);
+    } catch (const Error& e) {
+      std::printf("  guo-run4 safety %.2g: no result (%s)\n", f, e.what());
+    }
+  }
   return q.path();
 }
 

@@ -299,6 +299,13 @@ public:
       }
     }
     if (bc.any_fixed()) borrow_fixed_cell_fields();
+    if constexpr (per_cell_seepage) {  // the drag per unit grain volume, once per exchange, not per grain and step
+      seepage_.resize(N);
+      for (std::size_t c = 0; c < N; ++c) {
+        const double sh = Dim == 3 ? share_[c] : 1.0 / (1.0 - n_[c]);
+        seepage_[c] = (-wat.unit_weight * sh) * cartesian(VecD::Zero(), Native{}, cell_vector(grad_, c));
+      }
+    }
     // Q_w: out through the defect patches plus into fixed cells (a drained pipe on a Cartesian grid)
     r.defect_flow = flow_->defect_inflow() + (bc.any_fixed() ? flow_->fixed_inflow() : 0.0);
     last_q_ = r.defect_flow;
@@ -356,6 +363,7 @@ public:
     if (c == darcy::Grid<Coord>::npos) return VecD::Zero();
     const auto& w = flow_->water();
     const double vp = dem::sphere_volume(p.radius[i]);
+    if constexpr (per_cell_seepage) return vp * seepage_[c];
     const Native xn = native(x);
     if constexpr (Closure::darcy_consistent) {
       const double sh = Dim == 3 ? share_[c] : 1.0 / (1.0 - n_[c]);
@@ -428,6 +436,10 @@ private:
   PorosityMap<Coord> map_;
   PorosityField field_;
   std::vector<double> n_, share_;
+  // Darcy-consistent drag on a Cartesian grid: the force per unit grain volume of each cell,
+  // -gamma_w * share * grad(phi) (N/m^3), set at each exchange
+  static constexpr bool per_cell_seepage = Closure::darcy_consistent && std::is_same_v<Coord, Cartesian<Dim>>;
+  std::vector<VecD> seepage_;
   std::array<std::vector<double>, grid_dim> q_, uf_, grad_;
   WaterLevel level_;
   std::vector<Event> events_;

@@ -122,6 +122,7 @@ public:
         wmax = std::max(wmax, e[i + 1] - e[i]);
       }
       uniform_[a] = (wmax - wmin) <= 1e-10 * wmax;
+      inv_span_[a] = n_[a] / (e.back() - e.front());
     }
     coord_.validate_box(lo, hi);
     size_ = total;
@@ -225,7 +226,7 @@ public:
       if (!(x >= e.front() && x <= e.back())) return npos;
       int i;
       if (uniform_[a]) {
-        i = static_cast<int>((x - e.front()) / (e.back() - e.front()) * n_[a]);
+        i = static_cast<int>((x - e.front()) * inv_span_[a]);  // a multiply: the two checks below fix the rounding
         i = std::clamp(i, 0, n_[a] - 1);
         if (x < e[i]) --i;
         else if (i + 1 < n_[a] && x >= e[i + 1]) ++i;
@@ -248,6 +249,7 @@ private:
   Index n_{};
   std::array<std::size_t, dim> stride_{};
   std::array<bool, dim> uniform_{};
+  std::array<double, dim> inv_span_{};  // cells per metre along each axis (uniform axes)
   std::size_t size_ = 0;
   std::vector<double> volume_;
 };
