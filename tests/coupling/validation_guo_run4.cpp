@@ -40,12 +40,14 @@ Outcome run_one(bool wet, double seconds, double t0, double t1, const std::strin
   const auto a = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count(); };
   std::filesystem::create_directories(out);
-  // in chunks of 0.05 s: a progress line, and the time series so far on disk (a killed run keeps it)
+  // in chunks of 0.05 s: a progress line, and the time series and grains so far on disk (a killed
+  // run keeps them)
   for (double done = 0.0; done < seconds - 1e-9;) {
     const double chunk = std::min(0.05, seconds - done);
     run.advance(chunk, 0.01);
     done += chunk;
     run.write_csv(out + "/timeseries.csv");
+    run.write_grains(out + "/grains.txt");
     std::fprintf(stderr, "guo-run4 %s: %.3f / %.3f s simulated, %.0f s wall, ETA %.0f s, eroded %.3g m^3\n", wet ? "wet" : "dry",
                  done, seconds, wall(), wall() * (seconds - done) / done, run.system().eroded_volume());
   }
@@ -54,7 +56,6 @@ Outcome run_one(bool wet, double seconds, double t0, double t1, const std::strin
   std::tie(o.sand, o.water) = run.rates(t0, t1);
   if (auto ang = run.erosion_angle()) o.angle = *ang;
   if (wet) o.max_re = run.fluid()->max_reynolds();
-  run.write_grains(out + "/grains.txt");
   std::ofstream s(out + "/summary.txt");
   s << "stiffness_N_m " << P.stiffness << "\ndt_s " << run.time_step() << "\nsimulated_s " << seconds << "\nwindow_s " << t0
     << " " << t1 << "\nsand_rate_solid_m3_s " << o.sand << "\nsand_rate_bulk_m3_s " << o.sand / (1 - guo::n0)
