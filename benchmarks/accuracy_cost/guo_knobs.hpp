@@ -8,7 +8,8 @@
 //                   safety0.5_sand / _water: the same stiffnesses at safety 0.5;
 //                   chaos_floor_sand / _water: the 1e7 N/m run with one grain moved by 1 nm
 //                   (what the window can resolve at all)            (group guo-stiffness)
-//   guo_time_step   the safety factor 0.3 ... 0.9 at kn = 1e8 N/m    (group guo-dt)
+//   guo_time_step   the safety factor 0.5 ... 0.9 at kn = 1e8 N/m (safety_*) and at 3e7 N/m
+//                   (safety_soft_*), the long run's stiffness       (group guo-dt)
 // Error: |Q - Q_ref| / Q_ref, Q the sand rate (least-squares slope of the eroded solid volume
 // over [T/5, T]) and the mean orifice water inflow; the issue admits a softer or longer step for
 // the long guo-run4 run only where the sand rate stays within 5% of the reference here.
@@ -98,23 +99,30 @@ inline std::filesystem::path sweep_guo_stiffness(const KnobOptions& opt) {
   return q.path();
 }
 
-/// The time-step safety factor at Table 5.1's stiffness (the projection's largest accurate step,
-/// issue 5); a step the contact network cannot take is reported, not written as a row.
+/// The time-step safety factor at Table 5.1's stiffness and at 3e7 N/m (the long run's stiffness),
+/// both against Table 5.1 at safety 0.2: the projection's largest accurate step (issue 5). A step
+/// the contact network cannot take is reported, not written as a row.
 inline std::filesystem::path sweep_guo_time_step(const KnobOptions& opt) {
   const double window = guo_window(opt);
-  const double k = opt.quick ? 1e6 : 1e8;
-  const std::vector<double> factors = opt.quick ? std::vector<double>{0.5} : std::vector<double>{0.3, 0.5, 0.7, 0.9};
-  CsvWriter q(opt, "guo_time_step",
-              guo_comments("knob: time-step safety factor dt / sqrt(m/k) at kn = ks = " + std::to_string(k) + " N/m", window, k));
-  const GuoRow ref = run_guo(k, 0.2, window, opt.threads);
+  const double ref_k = opt.quick ? 1e6 : 1e8;
+  const double soft_k = opt.quick ? 1e6 : 3e7;
+  const std::vector<double> stiff = opt.quick ? std::vector<double>{0.5} : std::vector<double>{0.5, 0.7, 0.9};
+  const std::vector<double> soft = opt.quick ? std::vector<double>{} : std::vector<double>{0.7, 0.9};
+  char knob[200];
+  std::snprintf(knob, sizeof knob, "knob: time-step safety factor dt / sqrt(m/k) at kn = ks = %.3g N/m (method safety_*) "
+                                   "and at %.3g N/m (safety_soft_*)", ref_k, soft_k);
+  CsvWriter q(opt, "guo_time_step", guo_comments(knob, window, ref_k));
+  const GuoRow ref = run_guo(ref_k, 0.2, window, opt.threads);
   guo_rows(q, "safety", 0.2, ref, ref);
-  for (double f : factors) {
+  const auto row = [&](const std::string& method, double k, double f) {
     try {
-      guo_rows(q, "safety", f, run_guo(k, f, window, opt.threads), ref);
+      guo_rows(q, method, f, run_guo(k, f, window, opt.threads), ref);
     } catch (const Error& e) {
-      std::printf("  guo-run4 safety %.2g: no result (%s)\n", f, e.what());
+      std::printf("  guo-run4 kn %.3g N/m, safety %.2g: no result (%s)\n", k, f, e.what());
     }
-  }
+  };
+  for (double f : stiff) row("safety", ref_k, f);
+  for (double f : soft) row("safety_soft", soft_k, f);
   return q.path();
 }
 
