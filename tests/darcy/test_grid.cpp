@@ -107,6 +107,32 @@ TEST_CASE("locate_maps_cartesian_points_to_the_cell_that_contains_them") {
   }
 }
 
+TEST_CASE("locate_on_a_uniform_grid_puts_every_edge_in_the_upper_cell_despite_rounding") {
+  // the all-uniform fast path (a multiply) must agree with the edges: a point on an interior
+  // edge belongs to the upper cell, one ulp below it to the lower, the top edge to the last cell
+  auto g = Grid<Cartesian<3>>::uniform(Cartesian<3>{}, {-0.013, 0.0, 0.1}, {0.017, 0.025, 0.13}, {7, 11, 13});
+  int checked = 0;
+  for (int a = 0; a < 3; ++a) {
+    const auto& e = g.edges(a);
+    const int n = static_cast<int>(e.size()) - 1;
+    for (int i = 0; i <= n; ++i) {
+      auto cell_of = [&](double x) {
+        auto p = g.cell_centre(0);
+        p[a] = x;
+        const auto c = g.locate_native(p);
+        return c == Grid<Cartesian<3>>::npos ? -1 : static_cast<int>(g.unravel(c)[a]);
+      };
+      CHECK(cell_of(e[i]) == std::min(i, n - 1));
+      CHECK(cell_of(std::nextafter(e[i], -1.0)) == i - 1);  // -1: below the grid
+      ++checked;
+    }
+    auto above = g.cell_centre(0);
+    above[a] = std::nextafter(e.back(), 1.0);
+    CHECK(g.locate_native(above) == Grid<Cartesian<3>>::npos);
+  }
+  CHECK(checked == 8 + 12 + 14);
+}
+
 TEST_CASE("k_ratio_follows_e3_over_1_plus_e_and_clamps_porosity_with_a_count") {
   // f(e) = e^3/(1+e): n = 0.5 (e = 1) -> 0.5, n0 = 0.4 (e0 = 2/3) -> (8/27)/(5/3) = 8/45
   PorosityLaw law{0.074, 0.4, 0.2, 0.9};

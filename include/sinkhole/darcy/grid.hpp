@@ -123,7 +123,10 @@ public:
       }
       uniform_[a] = (wmax - wmin) <= 1e-10 * wmax;
       inv_span_[a] = n_[a] / (e.back() - e.front());
+      lo_[a] = e.front();
+      hi_[a] = e.back();
     }
+    all_uniform_ = std::all_of(uniform_.begin(), uniform_.end(), [](bool u) { return u; });
     coord_.validate_box(lo, hi);
     size_ = total;
     volume_.resize(size_);
@@ -213,6 +216,8 @@ public:
   /// The cell holding native point p, or npos when p is outside the grid. A point on an interior
   /// edge belongs to the upper cell; on the upper boundary edge to the last cell.
   std::size_t locate_native(const Point& p) const {
+    if constexpr (!std::is_same_v<Coord, Polar>)
+      if (all_uniform_) return locate_uniform(p);
     std::size_t c = 0;
     for (int a = 0; a < dim; ++a) {
       const auto& e = edges_[a];
@@ -243,6 +248,23 @@ public:
   std::size_t locate(const Vec<space_dim>& x) const { return locate_native(coord_.from_cartesian(x)); }
 
 private:
+  // locate_native on a grid uniform along every axis (the per-grain-per-step path of the drag):
+  // the axis loop unrolled over plain arrays
+  std::size_t locate_uniform(const Point& p) const {
+    std::size_t c = 0;
+
+    for (int a = 0; a < dim; ++a) {
+      const double x = p[a];
+      if (!(x >= lo_[a] && x <= hi_[a])) return npos;
+      const double* e = edges_[a].data();
+      int i = std::min(static_cast<int>((x - lo_[a]) * inv_span_[a]), n_[a] - 1);  // the checks fix the rounding
+      if (x < e[i]) --i;
+      else if (i + 1 < n_[a] && x >= e[i + 1]) ++i;
+      c += static_cast<std::size_t>(i) * stride_[a];
+    }
+    return c;
+  }
+
   Coord coord_;
   std::array<std::vector<double>, dim> edges_;
   std::array<std::vector<double>, dim> centres_;
@@ -250,6 +272,8 @@ private:
   std::array<std::size_t, dim> stride_{};
   std::array<bool, dim> uniform_{};
   std::array<double, dim> inv_span_{};  // cells per metre along each axis (uniform axes)
+  std::array<double, dim> lo_{}, hi_{};  // the first and last edge of each axis
+  bool all_uniform_ = false;
   std::size_t size_ = 0;
   std::vector<double> volume_;
 };
