@@ -3,7 +3,7 @@
 //   dem_step        one DEM step with gravity, supply layer and the frozen fluid force (the
 //                   coupling's add_force) -- 232,000 of them per 0.01 s coupling interval at
 //                   dt = 0.2 sqrt(m/k) = 4.3e-8 s;
-//   dem_step_dry    the same without the fluid (the dry scene);
+//   dem_step_dry    the same without the fluid (the dry scene); both on 1 and 2 threads;
 //   porosity_map    grains -> cells (exact sphere–box overlap);
 //   darcy_solve     steady solve, cold (uniform head) and warm (the last head, the loop's case);
 //   drag            buoyancy + drag of every grain from the frozen fields;
@@ -12,19 +12,22 @@
 // (dem_step: 3.0 / dt calls; exchange: 300 calls); the sum of the two is the projection.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <memory>
+#include <utility>
 
 #include "guo_run4.hpp"
 
 using namespace sinkhole;
 
 namespace {
-guo::Run& scene(bool wet) {
-  static std::unique_ptr<guo::Run> w, d;
-  auto& r = wet ? w : d;
+guo::Run& scene(bool wet, int threads = 1) {
+  static std::map<std::pair<bool, int>, std::unique_ptr<guo::Run>> runs;
+  auto& r = runs[{wet, threads}];
   if (!r) {
     guo::Params P;
     P.wet = wet;
+    P.threads = threads;
     r = std::make_unique<guo::Run>(P);
     if (wet) r->fluid()->exchange(r->system().particles(), 0.0);
     for (int i = 0; i < 20; ++i) r->step();  // neighbour list built, first forces
@@ -33,7 +36,7 @@ guo::Run& scene(bool wet) {
 }
 
 void dem_step(benchmark::State& st, bool wet) {
-  auto& run = scene(wet);
+  auto& run = scene(wet, static_cast<int>(st.range(0)));
   for (auto _ : st) run.step();
   st.counters["dt_s"] = run.time_step();
   st.counters["grains"] = static_cast<double>(run.system().size());
@@ -106,8 +109,8 @@ void BM_exchange(benchmark::State& st) {
 }
 }  // namespace
 
-BENCHMARK(BM_dem_step)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_dem_step_dry)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_dem_step)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_dem_step_dry)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_porosity_map)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_darcy_solve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_drag)->Unit(benchmark::kMillisecond);

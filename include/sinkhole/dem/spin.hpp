@@ -59,5 +59,14 @@ inline double spin_dot(const Vec<3>& a, const Vec<3>& b) { return a.dot(b); }
 
 inline bool spin_finite(double w) { return std::isfinite(w); }
 inline bool spin_finite(const Vec<3>& w) { return w.allFinite(); }
+/// 0 when every component is finite, NaN otherwise (x * 0 is NaN only for an infinite or NaN x):
+/// a branch-free finiteness test for the per-grain loops -- sum probes, compare once with 0.
+inline double finite_probe(double w) { return 0.0 * w; }
+template <int D>
+inline double finite_probe(const Vec<D>& v) {
+  double s = 0.0;
+  for (int a = 0; a < D; ++a) s += 0.0 * v[a];
+  return s;
+}
 
 }  // namespace sinkhole::dem

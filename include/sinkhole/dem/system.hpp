@@ -384,7 +384,7 @@ private:
       x[i] += dx;
       const double dx2 = dx.squaredNorm();
       if (xr) md2 = std::max(md2, (x[i] - xr[i]).squaredNorm());
-      if (!(dx2 <= skin2) || !x[i].allFinite() || !spin_finite(w[i])) bad = std::min(bad, i);
+      if (!(dx2 <= skin2 && finite_probe(x[i]) + finite_probe(w[i]) == 0.0)) bad = std::min(bad, i);
     }
     max_disp2_ = md2;
     if (bad != std::numeric_limits<std::size_t>::max()) {
@@ -752,7 +752,7 @@ private:
           f += floc;
           t += tloc;
         }
-        if (!f.allFinite() || !spin_finite(t)) bad = std::min(bad, i);
+        if (!(finite_probe(f) + finite_probe(t) == 0.0)) bad = std::min(bad, i);
         if constexpr (Kick) {
           v += (kick * p_.inv_mass[i]) * f;
           w += (kick * p_.inv_inertia[i]) * t;
@@ -767,7 +767,7 @@ private:
           const VecD dx = dt * v;
           p_.position[i] += dx;
           md2 = std::max(md2, (p_.position[i] - nl_.reference_position[i]).squaredNorm());
-          if (!(dx.squaredNorm() <= skin2) || !p_.position[i].allFinite()) bad = std::min(bad, i);
+          if (!(dx.squaredNorm() <= skin2 && finite_probe(p_.position[i]) == 0.0)) bad = std::min(bad, i);
         }
       }
       if (track) {
