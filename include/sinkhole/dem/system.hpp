@@ -275,6 +275,7 @@ private:
   Domain<Dim> domain_;
   SystemSettings settings_;
   WallSet<Dim> walls_;
+  std::vector<std::size_t> eroding_;  // erode(): the walls that erode, this step
   NeighborList<Dim, History> nl_;
   int threads_ = 1;
   double dt_ = 0.0;
@@ -802,18 +803,28 @@ private:
     }
   }
 
+  // Grains whose centre passed an eroding wall's defect: found by a parallel scan for the first
+  // (a step rarely has one), then collected in index order from there.
   void erode() {
-    bool any = false;
-    for (std::size_t w = 0; w < walls_.size(); ++w) any = any || walls_[w].erodes();
-    if (!any) return;
+    eroding_.clear();
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      if (walls_[w].erodes()) eroding_.push_back(w);
+    if (eroding_.empty()) return;
+    const std::size_t n = p_.size(), none = std::numeric_limits<std::size_t>::max();
+    const auto passed_wall = [&](std::size_t i) {
+      for (std::size_t w : eroding_)
+        if (walls_[w].passed(p_.position[i])) return w;
+      return none;
+    };
+    std::size_t first = none;
+    const std::ptrdiff_t nn = static_cast<std::ptrdiff_t>(n);
+    SINKHOLE_DEM_OMP(omp parallel for num_threads(threads_) if(threads_ > 1 && n > parallel_threshold) schedule(static) reduction(min: first))
+    for (std::ptrdiff_t si = 0; si < nn; ++si)
+      if (passed_wall(static_cast<std::size_t>(si)) != none) first = std::min(first, static_cast<std::size_t>(si));
+    if (first == none) return;
     std::vector<std::pair<std::size_t, std::size_t>> hits;  // (grain index, wall)
-    for (std::size_t i = 0; i < p_.size(); ++i)
-      for (std::size_t w = 0; w < walls_.size(); ++w)
-        if (walls_[w].erodes() && walls_[w].passed(p_.position[i])) {
-          hits.emplace_back(i, w);
-          break;
-        }
-    if (hits.empty()) return;
+    for (std::size_t i = first; i < n; ++i)
+      if (const std::size_t w = passed_wall(i); w != none) hits.emplace_back(i, w);
     std::vector<std::size_t> to_remove;
     for (const auto& [i, w] : hits) {
       ErosionEvent<Dim> e;
