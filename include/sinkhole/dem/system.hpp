@@ -496,13 +496,24 @@ private:
     std::vector<EnergyTally> wall_tally;
     if constexpr (Track) wall_tally.assign(nb, EnergyTally{});
     const bool par = threads_ > 1 && n > parallel_threshold;
+    // A slab belongs to the thread whose share of the grain index range holds its middle grain:
+    // the same contiguous shares the per-grain loops' static schedules give each thread, so a
+    // grain's force is summed, kicked and drifted on one core (no cache lines moving between cores
+    // from phase to phase; a dynamic schedule made two threads 1.1x on guo-run4).
+    const auto owner = [&](std::size_t s, std::size_t T) {
+      const std::size_t mid = (static_cast<std::size_t>(nl_.slab_start[s]) + nl_.slab_start[s + 1]) / 2;
+      return n ? std::min(T - 1, mid * T / n) : 0;
+    };
     SINKHOLE_DEM_OMP(omp parallel num_threads(threads_) if(par))
     {
+#ifdef _OPENMP
+      const std::size_t T = static_cast<std::size_t>(omp_get_num_threads()), me = static_cast<std::size_t>(omp_get_thread_num());
+#else
+      const std::size_t T = 1, me = 0;
+#endif
       for (std::size_t c = 0; c < colours; ++c) {
-        const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(slabs > c ? (slabs - c + colours - 1) / colours : 0);
-        SINKHOLE_DEM_OMP(omp for schedule(dynamic, 1))
-        for (std::ptrdiff_t q = 0; q < count; ++q) {
-          const std::size_t s = c + static_cast<std::size_t>(q) * colours;
+        for (std::size_t s = c; s < slabs; s += colours) {
+          if (owner(s, T) != me) continue;
           EnergyTally dummy;
           EnergyTally& tally = Track ? slab_tally_[s] : dummy;
           if constexpr (!Track && batchable_law<Law>)
@@ -510,6 +521,7 @@ private:
           else
             pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
         }
+        SINKHOLE_DEM_OMP(omp barrier)  // the next colour (or the wall rows) touches these grains
       }
       if (!walls_.empty()) {
         SINKHOLE_DEM_OMP(omp for schedule(static))
