@@ -298,6 +298,14 @@ private:
   std::string pending_error_;
 
   std::size_t blocks() const { return (p_.size() + block - 1) / block; }
+  // The grain range of one iteration of a per-grain parallel loop: the fixed blocks when the loop
+  // sums energies (deterministic reductions), else one equal share per thread -- the shares of
+  // kick_drift's static schedule and of the contact slabs' owners, so each phase of a step finds
+  // a grain's data in the cache of the core that last wrote it.
+  std::size_t loop_block(bool sums) const {
+    const std::size_t n = p_.size(), T = static_cast<std::size_t>(std::max(threads_, 1));
+    return sums || T == 1 || n == 0 ? block : (n + T - 1) / T;
+  }
   // Half the period along each periodic axis, infinite along the others.
   VecD half_periods() const {
     VecD h;
@@ -492,7 +500,7 @@ private:
     const std::size_t colours = static_cast<std::size_t>(nl_.colours);
     if constexpr (Track) slab_tally_.assign(slabs, EnergyTally{});
     const std::size_t n = p_.size();
-    const std::size_t nb = blocks();
+    const std::size_t bs = loop_block(Track), nb = (n + bs - 1) / bs;
     std::vector<EnergyTally> wall_tally;
     if constexpr (Track) wall_tally.assign(nb, EnergyTally{});
     const bool par = threads_ > 1 && n > parallel_threshold;
@@ -528,8 +536,8 @@ private:
         for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
           EnergyTally dummy;
           EnergyTally& tally = Track ? wall_tally[static_cast<std::size_t>(b)] : dummy;
-          const std::size_t lo = static_cast<std::size_t>(b) * block;
-          wall_rows<Track>(lo, std::min(n, lo + block), dt, tally);
+          const std::size_t lo = static_cast<std::size_t>(b) * bs;
+          wall_rows<Track>(lo, std::min(n, lo + bs), dt, tally);
         }
       }
     }
@@ -720,8 +728,8 @@ private:
   template <bool Kick, bool Drift, class... Effects>
   void finish(Effects&... effects) {
     const std::size_t n = p_.size();
-    const std::size_t nb = blocks();
     const bool track = settings_.track_energy && Kick;
+    const std::size_t bs = loop_block(track), nb = (n + bs - 1) / bs;
     if (track) block_acc_.assign(4 * nb, 0.0);
     const double alpha = settings_.local_damping;
     const double dt = dt_;
@@ -733,8 +741,8 @@ private:
     const std::ptrdiff_t nbb = static_cast<std::ptrdiff_t>(nb);
     SINKHOLE_DEM_OMP(omp parallel for num_threads(threads_) if(threads_ > 1 && n > parallel_threshold) schedule(static) reduction(max: md2) reduction(min: bad))
     for (std::ptrdiff_t b = 0; b < nbb; ++b) {
-      const std::size_t lo = static_cast<std::size_t>(b) * block;
-      const std::size_t hi = std::min(n, lo + block);
+      const std::size_t lo = static_cast<std::size_t>(b) * bs;
+      const std::size_t hi = std::min(n, lo + bs);
       double diss = 0.0, work = 0.0, visc = 0.0, slip = 0.0;
       for (std::size_t i = lo; i < hi; ++i) {
         VecD& f = p_.force[i];
