@@ -10,6 +10,8 @@
 //                   (what the window can resolve at all)            (group guo-stiffness)
 //   guo_time_step   the safety factor 0.5 ... 0.9 at kn = 1e8 N/m (safety_*) and at 3e7 N/m
 //                   (safety_soft_*), the long run's stiffness       (group guo-dt)
+//   guo_interval    the coupling interval 3e-4 ... 2.5e-2 s against 1e-4 s at kn = 3e7 N/m, safety
+//                   0.5, and the chaos floor at 0.01 s               (group guo-interval)
 // Error: |Q - Q_ref| / Q_ref, Q the sand rate (least-squares slope of the eroded solid volume
 // over [T/5, T]) and the mean orifice water inflow; the issue admits a softer or longer step for
 // the long guo-run4 run only where the sand rate stays within 5% of the reference here.
@@ -33,12 +35,14 @@ struct GuoRow {
   std::size_t steps = 0;
 };
 
-inline GuoRow run_guo(double stiffness, double safety, double window, int threads, double nudge = 0.0) {
+inline GuoRow run_guo(double stiffness, double safety, double window, int threads, double nudge = 0.0,
+                      double interval = 0.01) {
   guo::Params P;
   P.stiffness = stiffness;
   P.safety = safety;
   P.threads = threads;
   P.nudge = nudge;
+  P.interval = interval;
   guo::Run run(P);
   const auto t0 = std::chrono::steady_clock::now();
   const double every = window / 20;
@@ -48,8 +52,8 @@ inline GuoRow run_guo(double stiffness, double safety, double window, int thread
   std::tie(r.sand, r.water) = run.rates(window / 5, window);
   r.eroded = run.system().eroded_volume();
   r.steps = static_cast<std::size_t>(std::lround(window / run.time_step()));
-  std::printf("  guo-run4 kn %.3g N/m, safety %.2g%s: sand %.5g m^3/s, water %.5g m^3/s, eroded %.0f grains, %.0f s wall\n",
-              stiffness, safety, nudge != 0.0 ? " (nudged)" : "", r.sand, r.water, r.eroded / (constants::pi * 1.5e-3 * 1.5e-3 * 1.5e-3 / 6),
+  std::printf("  guo-run4 kn %.3g N/m, safety %.2g, interval %.3g s%s: sand %.5g m^3/s, water %.5g m^3/s, eroded %.0f grains, %.0f s wall\n",
+              stiffness, safety, interval, nudge != 0.0 ? " (nudged)" : "", r.sand, r.water, r.eroded / (constants::pi * 1.5e-3 * 1.5e-3 * 1.5e-3 / 6),
               r.wall);
   std::fflush(stdout);
   return r;
@@ -123,6 +127,30 @@ inline std::filesystem::path sweep_guo_time_step(const KnobOptions& opt) {
   };
   for (double f : stiff) row("safety", ref_k, f);
   for (double f : soft) row("safety_soft", soft_k, f);
+  return q.path();
+}
+
+/// The coupling interval (the thesis: 0.01 s) at the long run's setting (kn = 3e7 N/m, safety 0.5)
+/// against the finest interval, 1e-4 s, and the chaos floor at 0.01 s (the same run nudged).
+inline std::filesystem::path sweep_guo_interval(const KnobOptions& opt) {
+  const double window = guo_window(opt);
+  const double k = opt.quick ? 1e6 : 3e7, safety = 0.5;
+  const double finest = opt.quick ? 1e-3 : 1e-4;
+  const std::vector<double> intervals = opt.quick ? std::vector<double>{1e-2} : std::vector<double>{3e-4, 1e-3, 3e-3, 1e-2, 2.5e-2};
+  char knob[200];
+  std::snprintf(knob, sizeof knob, "knob: coupling interval (s) at kn = ks = %.3g N/m, dt = 0.5 sqrt(m/k); reference: "
+                                   "the interval %.3g s (not the stiffness)", k, finest);
+  CsvWriter q(opt, "guo_interval", guo_comments(knob, window, k));
+  const GuoRow ref = run_guo(k, safety, window, opt.threads, 0.0, finest);
+  q.row("interval_sand", finest, 0.0, ref.sand, ref.wall, static_cast<double>(ref.steps));
+  q.row("interval_water", finest, 0.0, ref.water, ref.wall, static_cast<double>(ref.steps));
+  GuoRow at_thesis;
+  for (double dt_c : intervals) {
+    const GuoRow r = run_guo(k, safety, window, opt.threads, 0.0, dt_c);
+    guo_rows(q, "interval", dt_c, r, ref);
+    if (dt_c == 1e-2) at_thesis = r;
+  }
+  if (!opt.quick) guo_rows(q, "chaos_floor", 1e-2, run_guo(k, safety, window, opt.threads, 1e-9, 1e-2), at_thesis);
   return q.path();
 }
 
