@@ -7,7 +7,8 @@
 //   porosity_map    grains -> cells (exact sphere–box overlap);
 //   darcy_solve     steady solve, cold (uniform head) and warm (the last head, the loop's case);
 //   drag            buoyancy + drag of every grain from the frozen fields;
-//   exchange        the whole exchange (porosity, k, solve, fields, drag check).
+//   exchange        the whole exchange (porosity, k, solve, fields, drag check), 1 and 2 threads
+//                   (the exact porosity map's overlaps run on the scene's threads).
 // Counters: projected_3s_h = the wall time for 3.0 s simulated from this part's time per call
 // (dem_step: 3.0 / dt calls; exchange: 300 calls); the sum of the two is the projection.
 #include <benchmark/benchmark.h>
@@ -91,7 +92,7 @@ void BM_drag(benchmark::State& st) {
 }
 
 void BM_exchange(benchmark::State& st) {
-  auto& run = scene(true);
+  auto& run = scene(true, static_cast<int>(st.range(0)));
   auto* fluid = run.fluid();
   coupling::PhaseTimes sum;
   for (auto _ : st) {
@@ -114,4 +115,4 @@ BENCHMARK(BM_dem_step_dry)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->U
 BENCHMARK(BM_porosity_map)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_darcy_solve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_drag)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_exchange)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_exchange)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);

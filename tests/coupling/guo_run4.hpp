@@ -110,6 +110,7 @@ public:
       }, 0.0);
       Coupling::Settings cs;
       cs.interval = P.interval;
+      cs.porosity.threads = P.threads;
       cs.law = {0.025, n0};
       cs.top_patch = top;
       cs.warn = [this](const std::string& w) { warnings_.push_back(w); };

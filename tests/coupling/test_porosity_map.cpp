@@ -40,6 +40,38 @@ TEST_CASE("exact_overlap_of_a_periodic_cubic_lattice_recovers_one_minus_pi_over_
   CHECK(f.grains_outside == 0);
 }
 
+TEST_CASE("exact_map_on_two_threads_equals_one_thread_bit_for_bit_and_conserves_the_solid") {
+  // 512 spheres (above the parallel threshold) of the periodic lattice, some crossing the box's
+  // sides (images), plus one outside the grid: the solid is added in grain order whatever the
+  // thread count, and the total is the grains' volume
+  const double a = 2 * r;
+  const int m = 8;
+  auto p = cubic_lattice(m, a);
+  p.add(Vec<3>(-5 * a, 0.5 * a, 0.5 * a), r, 2650.0);  // outside every cell
+  auto grid = darcy::Grid<Cartesian<3>>::uniform(Cartesian<3>{}, {0, 0, 0}, {m * a, m * a, m * a}, {5, 6, 7});
+  PorositySettings<3> s;
+  s.periodic = {false, true, true};  // x not periodic: the outside grain has no image
+  const auto one = PorosityMap<Cartesian<3>>(grid, s).map(p);
+  s.threads = 2;
+  const auto two = PorosityMap<Cartesian<3>>(grid, s).map(p);
+  REQUIRE(one.solid.size() == two.solid.size());
+  std::size_t differ = 0;
+  double total = 0.0;
+  for (std::size_t c = 0; c < one.solid.size(); ++c) {
+    differ += one.solid[c] != two.solid[c] || one.porosity[c] != two.porosity[c];
+    total += one.solid[c];
+  }
+  CHECK(differ == 0);
+  // x is not periodic: the first layer pokes 0.38 r below x = 0 and loses that cap
+  double inside = 0.0;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const double x = p.position[i][0];
+    const double below = std::max(0.0, r - x), above = std::max(0.0, x + r - m * a);
+    inside += dem::sphere_volume(r) - sphere_cap_volume(r, r - below) * (below > 0) - sphere_cap_volume(r, r - above) * (above > 0);
+  }
+  CHECK(total == doctest::Approx(inside).epsilon(1e-12));
+}
+
 TEST_CASE("subsampled_and_measurement_sphere_porosity_compared_with_the_exact_overlap") {
   // 400 grains at scattered (Halton) positions in a periodic 12 x 12 x 12 mm box of 4^3 cells
   // (cells 2 d_p wide): per-cell porosity of each method against the exact overlap

@@ -69,8 +69,10 @@ struct PorositySettings {
   std::array<bool, GridDim> periodic{};   // Cartesian grids: periodic axes (period = grid extent)
   double wedge_angle = 2.0 * constants::pi;  // Axisymmetric: azimuthal extent of the DEM wedge (rad)
   double wedge_mid_azimuth = 0.0;         // Axisymmetric: where measurement spheres are placed (rad)
+  int threads = 1;                        // OpenMP threads of the exact map (results independent of it)
 
   void validate() const {
+    require(threads >= 1, "PorositySettings: threads must be >= 1, got " + std::to_string(threads));
     require(subsamples >= 2 && subsamples <= 64, "PorositySettings: subsamples must be in [2, 64], got " +
                                                       std::to_string(subsamples));
     require(measurement_radius >= 0.0 && std::isfinite(measurement_radius),
@@ -212,61 +214,102 @@ private:
   }
 
   // Exact overlap on Cartesian boxes, with periodic images.
+  // The exact map in three passes, so that threads change nothing: the slots of every grain
+  // (cells its images' boxes span) are counted, their overlaps computed in parallel (the costly
+  // part: sphere_box_volume), then added in grain order -- the order of a serial loop.
   void exact(const dem::Particles<Dim>& p, std::vector<double>& solid) const {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double r = p.radius[i];
-      const Vec<Dim> x0 = wrap(p.position[i]);
-      // images: shifts of 0 or +-L along periodic axes the grain crosses
-      std::array<std::array<double, 2>, Dim> shifts{};
-      std::array<int, Dim> nshift{};
+    const std::size_t n = p.size();
+    std::vector<std::size_t> start(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::size_t k = 0;
+      for_each_image(p, i, [&](const Vec<Dim>& x, double r) {
+        std::array<int, Dim> i0{}, i1{};
+        if (!cell_range(x, r, i0, i1)) return;
+        std::size_t m = 1;
+        for (int a = 0; a < Dim; ++a) m *= static_cast<std::size_t>(i1[a] - i0[a] + 1);
+        k += m;
+      });
+      start[i + 1] = start[i] + k;
+    }
+    std::vector<std::size_t> cell(start[n]);
+    std::vector<double> vol(start[n]);
+    const std::ptrdiff_t nn = static_cast<std::ptrdiff_t>(n);
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(s_.threads) if(s_.threads > 1 && n > 256) schedule(dynamic, 64)
+#endif
+    for (std::ptrdiff_t si = 0; si < nn; ++si) {
+      const std::size_t i = static_cast<std::size_t>(si);
+      std::size_t q = start[i];
+      for_each_image(p, i, [&](const Vec<Dim>& x, double r) { q = static_cast<std::size_t>(add_exact(x, r, cell.data() + q, vol.data() + q) - vol.data()); });
+    }
+    for (std::size_t q = 0; q < vol.size(); ++q)
+      if (vol[q] > 0.0) solid[cell[q]] += vol[q];
+  }
+
+  // Grain i at its wrapped position and at its images across the periodic axes it crosses.
+  template <class F>
+  void for_each_image(const dem::Particles<Dim>& p, std::size_t i, F&& f) const {
+    const double r = p.radius[i];
+    const Vec<Dim> x0 = wrap(p.position[i]);
+    // images: shifts of 0 or +-L along periodic axes the grain crosses
+    std::array<std::array<double, 2>, Dim> shifts{};
+    std::array<int, Dim> nshift{};
+    for (int a = 0; a < Dim; ++a) {
+      shifts[a][0] = 0.0;
+      nshift[a] = 1;
+      if (s_.periodic[a]) {
+        const double lo = grid_->edges(a).front(), hi = grid_->edges(a).back(), L = hi - lo;
+        if (x0[a] - r < lo) shifts[a][nshift[a]++] = L;
+        else if (x0[a] + r > hi) shifts[a][nshift[a]++] = -L;
+      }
+    }
+    int total = 1;
+    for (int a = 0; a < Dim; ++a) total *= nshift[a];
+    for (int k = 0; k < total; ++k) {
+      Vec<Dim> x = x0;
+      int rem = k;
       for (int a = 0; a < Dim; ++a) {
-        shifts[a][0] = 0.0;
-        nshift[a] = 1;
-        if (s_.periodic[a]) {
-          const double lo = grid_->edges(a).front(), hi = grid_->edges(a).back(), L = hi - lo;
-          if (x0[a] - r < lo) shifts[a][nshift[a]++] = L;
-          else if (x0[a] + r > hi) shifts[a][nshift[a]++] = -L;
-        }
+        x[a] += shifts[a][rem % nshift[a]];
+        rem /= nshift[a];
       }
-      int total = 1;
-      for (int a = 0; a < Dim; ++a) total *= nshift[a];
-      for (int k = 0; k < total; ++k) {
-        Vec<Dim> x = x0;
-        int rem = k;
-        for (int a = 0; a < Dim; ++a) {
-          x[a] += shifts[a][rem % nshift[a]];
-          rem /= nshift[a];
-        }
-        add_exact(x, r, solid);
-      }
+      f(x, r);
     }
   }
 
-  void add_exact(const Vec<Dim>& x, double r, std::vector<double>& solid) const {
-    std::array<int, Dim> i0{}, i1{};
+  // The cell index box [i0, i1] the grain's bounding box spans; false when it misses the grid.
+  bool cell_range(const Vec<Dim>& x, double r, std::array<int, Dim>& i0, std::array<int, Dim>& i1) const {
     for (int a = 0; a < Dim; ++a) {
       const auto& e = grid_->edges(a);
-      if (x[a] + r <= e.front() || x[a] - r >= e.back()) return;
+      if (x[a] + r <= e.front() || x[a] - r >= e.back()) return false;
       i0[a] = axis_index(e, x[a] - r);
       i1[a] = axis_index(e, x[a] + r);
     }
+    return true;
+  }
+
+  // The overlaps of the grain (x, r) with the cells of its box, written to cell / vol in loop
+  // order; returns the end of what was written.
+  double* add_exact(const Vec<Dim>& x, double r, std::size_t* cell, double* vol) const {
+    std::array<int, Dim> i0{}, i1{};
+    if (!cell_range(x, r, i0, i1)) return vol;
     if constexpr (Dim == 3) {
       for (int k = i0[2]; k <= i1[2]; ++k)
         for (int j = i0[1]; j <= i1[1]; ++j)
           for (int ii = i0[0]; ii <= i1[0]; ++ii) {
             const std::array<double, 3> lo = {grid_->edges(0)[ii], grid_->edges(1)[j], grid_->edges(2)[k]};
             const std::array<double, 3> hi = {grid_->edges(0)[ii + 1], grid_->edges(1)[j + 1], grid_->edges(2)[k + 1]};
-            const double v = sphere_box_volume({x[0], x[1], x[2]}, r, lo, hi);
-            if (v > 0.0) solid[grid_->index({ii, j, k})] += v;
+            *cell++ = grid_->index({ii, j, k});
+            *vol++ = sphere_box_volume({x[0], x[1], x[2]}, r, lo, hi);
           }
     } else {
       for (int j = i0[1]; j <= i1[1]; ++j)
         for (int ii = i0[0]; ii <= i1[0]; ++ii) {
-          const double v = circle_rect_area(x[0], x[1], r, grid_->edges(0)[ii], grid_->edges(0)[ii + 1],
-                                            grid_->edges(1)[j], grid_->edges(1)[j + 1]);
-          if (v > 0.0) solid[grid_->index({ii, j})] += v;
+          *cell++ = grid_->index({ii, j});
+          *vol++ = circle_rect_area(x[0], x[1], r, grid_->edges(0)[ii], grid_->edges(0)[ii + 1], grid_->edges(1)[j],
+                                    grid_->edges(1)[j + 1]);
         }
     }
+    return vol;
   }
 
   void subsampled(const dem::Particles<Dim>& p, std::vector<double>& solid) const {

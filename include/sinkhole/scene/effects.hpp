@@ -188,6 +188,7 @@ struct DarcyFlow {
       s.porosity.method = map == "subsampled" ? coupling::PorosityMethod::subsampled
                           : map == "measurement-sphere" ? coupling::PorosityMethod::measurement_sphere
                                                         : coupling::PorosityMethod::exact;
+      s.porosity.threads = static_cast<int>(c.integer("run.threads"));
       s.buoyancy = ctx.buoyancy;
       s.solver.solver = Solver::solver;
       s.solver.tolerance = c.number("darcy.tolerance");
