@@ -136,7 +136,8 @@ inline std::filesystem::path sweep_guo_interval(const KnobOptions& opt) {
   const double window = guo_window(opt);
   const double k = opt.quick ? 1e6 : 3e7, safety = 0.5;
   const double finest = opt.quick ? 1e-3 : 1e-4;
-  const std::vector<double> intervals = opt.quick ? std::vector<double>{1e-2} : std::vector<double>{3e-4, 1e-3, 3e-3, 1e-2, 2.5e-2};
+  const std::vector<double> intervals =
+      opt.quick ? std::vector<double>{1e-2} : std::vector<double>{3e-4, 1e-3, 3e-3, 1e-2, 2.5e-2};
   char knob[200];
   std::snprintf(knob, sizeof knob, "knob: coupling interval (s) at kn = ks = %.3g N/m, dt = 0.5 sqrt(m/k); reference: "
                                    "the interval %.3g s (not the stiffness)", k, finest);

@@ -67,7 +67,9 @@ TEST_CASE("exact_map_on_two_threads_equals_one_thread_bit_for_bit_and_conserves_
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
     const double x = p.position[i][0];
     const double below = std::max(0.0, r - x), above = std::max(0.0, x + r - m * a);
-    inside += dem::sphere_volume(r) - sphere_cap_volume(r, r - below) * (below > 0) - sphere_cap_volume(r, r - above) * (above > 0);
+    inside += dem::sphere_volume(r);
+    if (below > 0) inside -= sphere_cap_volume(r, r - below);
+    if (above > 0) inside -= sphere_cap_volume(r, r - above);
   }
   CHECK(total == doctest::Approx(inside).epsilon(1e-12));
 }

@@ -213,10 +213,10 @@ private:
     return std::clamp(i, 0, static_cast<int>(e.size()) - 2);
   }
 
-  // Exact overlap on Cartesian boxes, with periodic images.
-  // The exact map in three passes, so that threads change nothing: the slots of every grain
-  // (cells its images' boxes span) are counted, their overlaps computed in parallel (the costly
-  // part: sphere_box_volume), then added in grain order -- the order of a serial loop.
+  // Exact overlap on Cartesian boxes, with periodic images, in three passes so that threads
+  // change nothing: the slots of every grain (cells its images' boxes span) are counted, their
+  // overlaps computed in parallel (the costly part: sphere_box_volume), then added in grain
+  // order -- the order of a serial loop.
   void exact(const dem::Particles<Dim>& p, std::vector<double>& solid) const {
     const std::size_t n = p.size();
     std::vector<std::size_t> start(n + 1, 0);
@@ -240,7 +240,9 @@ private:
     for (std::ptrdiff_t si = 0; si < nn; ++si) {
       const std::size_t i = static_cast<std::size_t>(si);
       std::size_t q = start[i];
-      for_each_image(p, i, [&](const Vec<Dim>& x, double r) { q = static_cast<std::size_t>(add_exact(x, r, cell.data() + q, vol.data() + q) - vol.data()); });
+      for_each_image(p, i, [&](const Vec<Dim>& x, double r) {
+        q = static_cast<std::size_t>(add_exact(x, r, cell.data() + q, vol.data() + q) - vol.data());
+      });
     }
     for (std::size_t q = 0; q < vol.size(); ++q)
       if (vol[q] > 0.0) solid[cell[q]] += vol[q];
