@@ -12,6 +12,12 @@
 //                   (safety_soft_*), the long run's stiffness       (group guo-dt)
 //   guo_interval    the coupling interval 3e-4 ... 2.5e-2 s against 1e-4 s at kn = 3e7 N/m, safety
 //                   0.5, and the chaos floor at 0.01 s               (group guo-interval)
+//   guo_porosity_{sand,water}  porosity map (exact, subsampled, measurement sphere) x Darcy cell
+//                   1 ... 5 d_p against the exact map on cells of 1 d_p, and the chaos floor
+//                   (group guo-porosity)
+//   guo_tolerance   the Darcy solve's relative residual 1e-4 ... 1e-8 against 1e-12
+//                   (group guo-tolerance); both at the long run's kn = 3e7 N/m, safety 0.5,
+//                   interval 0.01 s
 // Error: |Q - Q_ref| / Q_ref, Q the sand rate (least-squares slope of the eroded solid volume
 // over [T/5, T]) and the mean orifice water inflow; the issue admits a softer or longer step for
 // the long guo-run4 run only where the sand rate stays within 5% of the reference here.
@@ -35,14 +41,7 @@ struct GuoRow {
   std::size_t steps = 0;
 };
 
-inline GuoRow run_guo(double stiffness, double safety, double window, int threads, double nudge = 0.0,
-                      double interval = 0.01) {
-  guo::Params P;
-  P.stiffness = stiffness;
-  P.safety = safety;
-  P.threads = threads;
-  P.nudge = nudge;
-  P.interval = interval;
+inline GuoRow run_guo(const guo::Params& P, double window) {
   guo::Run run(P);
   const auto t0 = std::chrono::steady_clock::now();
   const double every = window / 20;
@@ -52,11 +51,30 @@ inline GuoRow run_guo(double stiffness, double safety, double window, int thread
   std::tie(r.sand, r.water) = run.rates(window / 5, window);
   r.eroded = run.system().eroded_volume();
   r.steps = static_cast<std::size_t>(std::lround(window / run.time_step()));
-  std::printf("  guo-run4 kn %.3g N/m, safety %.2g, interval %.3g s%s: sand %.5g m^3/s, water %.5g m^3/s, eroded %.0f grains, %.0f s wall\n",
-              stiffness, safety, interval, nudge != 0.0 ? " (nudged)" : "", r.sand, r.water, r.eroded / (constants::pi * 1.5e-3 * 1.5e-3 * 1.5e-3 / 6),
-              r.wall);
+  std::printf("  guo-run4 kn %.3g N/m, safety %.2g, interval %.3g s, %s map on %.3g mm cells, tolerance %.0e%s: sand %.5g m^3/s, "
+              "water %.5g m^3/s, eroded %.0f grains, %.0f s wall\n",
+              P.stiffness, P.safety, P.interval, coupling::name(P.porosity), P.cell * 1e3, P.tolerance,
+              P.nudge != 0.0 ? " (nudged)" : "", r.sand, r.water, r.eroded / (constants::pi * 1.5e-3 * 1.5e-3 * 1.5e-3 / 6), r.wall);
   std::fflush(stdout);
   return r;
+}
+inline GuoRow run_guo(double stiffness, double safety, double window, int threads, double nudge = 0.0,
+                      double interval = 0.01) {
+  guo::Params P;
+  P.stiffness = stiffness;
+  P.safety = safety;
+  P.threads = threads;
+  P.nudge = nudge;
+  P.interval = interval;
+  return run_guo(P, window);
+}
+/// The long run's setting (kn = 3e7 N/m, safety 0.5, interval 0.01 s; quick: 1e6 N/m).
+inline guo::Params guo_long_run(const KnobOptions& opt) {
+  guo::Params P;
+  P.stiffness = opt.quick ? 1e6 : 3e7;
+  P.safety = 0.5;
+  P.threads = opt.threads;
+  return P;
 }
 
 /// The common window and case lines of both guo CSVs.
@@ -152,6 +170,67 @@ inline std::filesystem::path sweep_guo_interval(const KnobOptions& opt) {
     if (dt_c == 1e-2) at_thesis = r;
   }
   if (!opt.quick) guo_rows(q, "chaos_floor", 1e-2, run_guo(k, safety, window, opt.threads, 1e-9, 1e-2), at_thesis);
+  return q.path();
+}
+
+/// Porosity map x Darcy cell size (1 ... 5 d_p, d_p = 1.5 mm) at the long run's setting against
+/// the exact map on cells of 1 d_p; one CSV per rate (the sand and the water rate differ in kind:
+/// the cells set the orifice's drained faces, the grains' drag sets the sand).
+inline std::vector<std::filesystem::path> sweep_guo_porosity(const KnobOptions& opt) {
+  const double window = guo_window(opt), d = 1.5e-3;
+  const std::vector<double> cells = opt.quick ? std::vector<double>{1.0, 2.5} : std::vector<double>{1.0, 5.0 / 3.0, 2.5, 10.0 / 3.0, 5.0};
+  const std::vector<coupling::PorosityMethod> methods = {coupling::PorosityMethod::exact, coupling::PorosityMethod::subsampled,
+                                                         coupling::PorosityMethod::measurement_sphere};
+  guo::Params P = guo_long_run(opt);
+  char knob[200];
+  std::snprintf(knob, sizeof knob, "knob: Darcy cell size (grain diameters, d_p = 1.5 mm) per porosity map at kn = ks = "
+                                   "%.3g N/m, dt = 0.5 sqrt(m/k), interval 0.01 s; reference: the exact map on cells of 1 d_p",
+                P.stiffness);
+  CsvWriter sand(opt, "guo_porosity_sand", guo_comments(knob, window, P.stiffness));
+  CsvWriter water(opt, "guo_porosity_water", guo_comments(knob, window, P.stiffness));
+  P.cell = cells.front() * d;
+  const GuoRow ref = run_guo(P, window);
+  GuoRow at_default;
+  for (auto m : methods)
+    for (double c : cells) {
+      P.porosity = m;
+      P.cell = c * d;
+      const bool is_ref = m == coupling::PorosityMethod::exact && c == cells.front();
+      const GuoRow r = is_ref ? ref : run_guo(P, window);
+      if (m == coupling::PorosityMethod::exact && P.cell == 2.5e-3) at_default = r;
+      const std::string name = coupling::name(m);
+      sand.row(name, c, relative_error(r.sand, ref.sand), ref.sand, r.wall, static_cast<double>(r.steps));
+      water.row(name, c, relative_error(r.water, ref.water), ref.water, r.wall, static_cast<double>(r.steps));
+    }
+  if (!opt.quick) {  // the default cell (2.5 mm, exact) nudged: what the window resolves
+    P = guo_long_run(opt);
+    P.nudge = 1e-9;
+    const GuoRow r = run_guo(P, window);
+    sand.row("chaos_floor", P.cell / d, relative_error(r.sand, at_default.sand), at_default.sand, r.wall,
+             static_cast<double>(r.steps));
+    water.row("chaos_floor", P.cell / d, relative_error(r.water, at_default.water), at_default.water, r.wall,
+              static_cast<double>(r.steps));
+  }
+  return {sand.path(), water.path()};
+}
+
+/// The Darcy solve's tolerance (relative residual of the warm-started multigrid-CG) at the long
+/// run's setting against 1e-12.
+inline std::filesystem::path sweep_guo_tolerance(const KnobOptions& opt) {
+  const double window = guo_window(opt);
+  const std::vector<double> tolerances = opt.quick ? std::vector<double>{1e-4} : std::vector<double>{1e-4, 1e-6, 1e-8, 1e-10};
+  guo::Params P = guo_long_run(opt);
+  char knob[200];
+  std::snprintf(knob, sizeof knob, "knob: Darcy solve tolerance (relative residual) at kn = ks = %.3g N/m, dt = 0.5 sqrt(m/k), "
+                                   "interval 0.01 s, cells 2.5 mm; reference: 1e-12", P.stiffness);
+  CsvWriter q(opt, "guo_tolerance", guo_comments(knob, window, P.stiffness));
+  P.tolerance = 1e-12;
+  const GuoRow ref = run_guo(P, window);
+  guo_rows(q, "tolerance", P.tolerance, ref, ref);
+  for (double tol : tolerances) {
+    P.tolerance = tol;
+    guo_rows(q, "tolerance", tol, run_guo(P, window), ref);
+  }
   return q.path();
 }
 

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
   // Groups: a name selects all its knobs ("dem"), a dashed name one knob ("dem-skin").
   const std::set<std::string> all{"analytical", "darcy", "dem", "dem-dt", "dem-stiffness", "dem-skin", "coupled",
                                   "presets", "coupled-interval", "coupled-porosity", "coupled-tolerance",
-                                  "coupled-grain-size", "guo", "guo-stiffness", "guo-dt", "guo-interval"};
+                                  "coupled-grain-size", "guo", "guo-stiffness", "guo-dt", "guo-interval",
+                                  "guo-porosity", "guo-tolerance"};
   std::set<std::string> only{"analytical", "darcy", "dem", "coupled"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -38,8 +39,9 @@ int main(int argc, char** argv) {
       std::stringstream ss(argv[++i]);
       for (std::string g; std::getline(ss, g, ',');) {
         if (!all.count(g)) {
-          std::cerr << "accuracy_cost: unknown group '" << g << "' in --only (analytical, darcy, dem, dem-dt, dem-stiffness, "
-                       "dem-skin, coupled, presets, coupled-interval, coupled-porosity, coupled-tolerance, coupled-grain-size, guo, guo-stiffness, guo-dt, guo-interval)\n";
+          std::cerr << "accuracy_cost: unknown group '" << g << "' in --only (";
+          for (const auto& n : all) std::cerr << (n == *all.begin() ? "" : ", ") << n;
+          std::cerr << ")\n";
           return 2;
         }
         only.insert(g);
@@ -48,8 +50,9 @@ int main(int argc, char** argv) {
       std::cout << "usage: accuracy_cost [--quick] [--only GROUP,...] [--out DIR] [--threads N] [--guo-window T]\n"
                    "  groups: analytical, darcy, dem (dem-dt, dem-stiffness, dem-skin),\n"
                    "          coupled (presets, coupled-interval, coupled-porosity, coupled-tolerance,\n"
-                   "          coupled-grain-size), guo (opt-in: guo-stiffness, guo-dt, guo-interval: guo-run4's\n"
-                   "          stiffness, step and coupling-interval rows, about 70 + 25 min of one core; --threads N,\n"
+                   "          coupled-grain-size), guo (opt-in: guo-stiffness, guo-dt, guo-interval, guo-porosity,\n"
+                   "          guo-tolerance: guo-run4's stiffness, step, coupling-interval, porosity-map x cell and\n"
+                   "          solver-tolerance rows, each 15-70 min of one core; --threads N,\n"
                    "          --guo-window T seconds, default 0.05)\n"
                    "  writes one CSV per knob (method, knob_value, error, reference, wall_seconds, work_units)\n"
                    "  under DIR (default results/accuracy_cost); --quick: fewer points, shorter timing and window\n";
@@ -76,6 +79,8 @@ int main(int argc, char** argv) {
     group("guo-stiffness", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_stiffness(opt)}; });
     group("guo-dt", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_time_step(opt)}; });
     group("guo-interval", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_interval(opt)}; });
+    group("guo-porosity", [&] { return ac::sweep_guo_porosity(opt); });
+    group("guo-tolerance", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_tolerance(opt)}; });
     const char* bed_groups[] = {"dem-dt", "dem-stiffness", "dem-skin", "presets", "coupled-interval", "coupled-porosity",
                                 "coupled-tolerance", "coupled-grain-size"};
     if (std::any_of(std::begin(bed_groups), std::end(bed_groups), selected)) {

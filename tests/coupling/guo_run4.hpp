@@ -50,6 +50,8 @@ struct Params {
   int threads = 1;
   std::string data;           // the start state (.data or .data.gz); empty = the committed S1 bed
   double nudge = 0.0;         // m: the middle grain moved along x (a chaos-floor run)
+  coupling::PorosityMethod porosity = coupling::PorosityMethod::exact;  // the grains -> cells map
+  double tolerance = 1e-10;   // Darcy solve, relative residual
 };
 
 /// The committed start state (decompressed through gzip).
@@ -111,6 +113,8 @@ public:
       Coupling::Settings cs;
       cs.interval = P.interval;
       cs.porosity.threads = P.threads;
+      cs.porosity.method = P.porosity;
+      cs.solver.tolerance = P.tolerance;
       cs.law = {0.025, n0};
       cs.top_patch = top;
       cs.warn = [this](const std::string& w) { warnings_.push_back(w); };
