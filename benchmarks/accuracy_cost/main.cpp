@@ -17,6 +17,7 @@
 #include "coupled_knobs.hpp"
 #include "darcy_knobs.hpp"
 #include "dem_knobs.hpp"
+#include "dimension_knobs.hpp"
 #include "guo_knobs.hpp"
 
 int main(int argc, char** argv) {
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   const std::set<std::string> all{"analytical", "darcy", "dem", "dem-dt", "dem-stiffness", "dem-skin", "coupled",
                                   "presets", "coupled-interval", "coupled-porosity", "coupled-tolerance",
                                   "coupled-grain-size", "guo", "guo-stiffness", "guo-dt", "guo-interval",
-                                  "guo-porosity", "guo-tolerance"};
+                                  "guo-porosity", "guo-tolerance", "dimension"};
   std::set<std::string> only{"analytical", "darcy", "dem", "coupled"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -53,7 +54,8 @@ int main(int argc, char** argv) {
                    "          coupled-grain-size), guo (opt-in: guo-stiffness, guo-dt, guo-interval, guo-porosity,\n"
                    "          guo-tolerance: guo-run4's stiffness, step, coupling-interval, porosity-map x cell and\n"
                    "          solver-tolerance rows, each 15-70 min of one core; --threads N,\n"
-                   "          --guo-window T seconds, default 0.05)\n"
+                   "          --guo-window T seconds, default 0.05), dimension (opt-in: Run 2D-14_T as disks vs\n"
+                   "          its 3D slice, about 15 min on two threads)\n"
                    "  writes one CSV per knob (method, knob_value, error, reference, wall_seconds, work_units)\n"
                    "  under DIR (default results/accuracy_cost); --quick: fewer points, shorter timing and window\n";
       return 0;
@@ -81,6 +83,7 @@ int main(int argc, char** argv) {
     group("guo-interval", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_interval(opt)}; });
     group("guo-porosity", [&] { return ac::sweep_guo_porosity(opt); });
     group("guo-tolerance", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_tolerance(opt)}; });
+    group("dimension", [&] { return std::vector<std::filesystem::path>{ac::sweep_dimension(opt)}; });
     const char* bed_groups[] = {"dem-dt", "dem-stiffness", "dem-skin", "presets", "coupled-interval", "coupled-porosity",
                                 "coupled-tolerance", "coupled-grain-size"};
     if (std::any_of(std::begin(bed_groups), std::end(bed_groups), selected)) {

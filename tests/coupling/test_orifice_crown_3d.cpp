@@ -8,8 +8,8 @@
 //  - a shallow, short block of the scene with grains (a few thousand): the first exchange's Q_w
 //    is the fixed cells' inflow, and grains that fall into the pipe feel no seepage drag;
 //  - an orifice at alpha = 45 deg opens a staircase of faces and balances the same way;
-//  - a pipe on a 2D Cartesian grid is still refused (pointing to the Polar grid), and a grid too
-//    coarse to open a face in the orifice names darcy.cell_size.
+//  - a grid too coarse to open a face in the orifice names darcy.cell_size (a pipe on a 2D
+//    Cartesian grid and the slit along a 3D pipe: test_slot_slice.cpp).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -18,89 +18,17 @@
 #include <string>
 #include <vector>
 
-#include <sinkhole/darcy/stencil.hpp>
-#include <sinkhole/scene/scene.hpp>
-#include <sinkhole/scene/schema.hpp>
+#include "drained_pipe_bed.hpp"
 
 namespace orifice_crown_3d_test {
 using namespace sinkhole;
+using drained_pipe::UniformBed;
+using drained_pipe::with_key;
+using GridContext = drained_pipe::GridContext<3>;
 using State = scene::DarcyFlow<>::State<3, Cartesian<3>>;
-using Coupling = coupling::DarcyCoupling<Cartesian<3>, coupling::DarcyConsistent>;
 
-std::string scene_text() {
-  std::ifstream f(SINKHOLE_SOURCE_DIR "/examples/sinkhole-run/scenes/orifice-crown-3d.toml");
-  REQUIRE(f.good());
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-// Replaces `key = value` (the first line starting with key) by `key = replacement`.
-std::string with_key(std::string text, const std::string& key, const std::string& value) {
-  const auto at = text.find("\n" + key + " = ");
-  REQUIRE(at != std::string::npos);
-  const auto end = text.find('\n', at + 1);
-  text.replace(at + 1, end - at - 1, key + " = " + value);
-  return text;
-}
-
-// What build_cartesian reads from the setup context.
-struct GridContext {
-  const scene::Config& config;
-  const scene::SceneGeometry<3>& geometry;
-  double surface;
-};
-
-struct UniformBed {
-  double q_w = 0.0, top_inflow = 0.0, sealed_inflow = 0.0, open_area = 0.0, imbalance = 0.0;
-  std::size_t cells = 0;
-};
-
-// The scene's grid at cell size h over a flat surface at bed.height, every cell at n0 (the
-// coupling's far field everywhere), the steady solve at 1e-12.
-UniformBed uniform_bed(double h, const std::string& text = scene_text()) {
-  const scene::Config c = scene::load_scene_config(text, "orifice-crown-3d.toml");
-  const auto g = scene::read_geometry<3>(c);
-  GridContext ctx{c, g, g.bed_height};
-  State st;
-  st.build_cartesian(ctx, h);
-  auto& flow = st.flow();
-  const darcy::PatchId top = 0;  // build_cartesian's first patch: the sand surface
-  flow.boundary().set_level(top, g.bed_height + g.water_depth);
-  flow.set_head(g.bed_height + g.water_depth);
-  Coupling::Settings s;
-  s.law = darcy::PorosityLaw{c.si("water.conductivity"), g.porosity};
-  s.far_field.assign(flow.size(), 1);
-  s.sealed = st.sealed_cells();
-  s.open = st.open_cells();
-  s.excluded = st.excluded_fraction();
-  s.top_patch = top;
-  s.solver.tolerance = 1e-12;
-  s.reynolds_diameter = g.diameter;
-  Coupling fluid(flow, s);
-  dem::Particles<3> none;
-  const auto& r = fluid.exchange(none, 0.0);
-  REQUIRE(r.solve.converged);
-  UniformBed u;
-  u.q_w = r.defect_flow;
-  u.top_inflow = -flow.patch_outflow(top);
-  u.open_area = st.orifice_area();
-  u.cells = flow.size();
-  u.imbalance = flow.mass_balance().imbalance();
-  // flow from free cells into the sealed (non-orifice) pipe cells
-  const auto& gr = flow.grid();
-  const auto& bc = flow.boundary();
-  const auto& phi = flow.head();
-  for (std::size_t k = 0; k < gr.size(); ++k)
-    for (int a = 0; a < 3; ++a) {
-      if (gr.index_along(k, a) + 1 >= gr.cells(a)) continue;
-      const std::size_t nb = k + gr.stride(a);
-      if (bc.is_fixed(k) == bc.is_fixed(nb)) continue;
-      const std::size_t pipe = bc.is_fixed(k) ? k : nb, sand = pipe == k ? nb : k;
-      if (!st.sealed_cells()[pipe]) continue;
-      u.sealed_inflow += darcy::face_transmissibility(gr, flow.fields(), k, a) * (phi[sand] - phi[pipe]);
-    }
-  return u;
-}
+std::string scene_text() { return drained_pipe::scene_text("orifice-crown-3d"); }
+UniformBed uniform_bed(double h, const std::string& text = scene_text()) { return drained_pipe::uniform_bed<3>(text, h); }
 }  // namespace orifice_crown_3d_test
 
 TEST_CASE("orifice_crown_3d_uniform_bed_takes_the_surface_inflow_through_the_orifice_only_and_converges") {
@@ -145,26 +73,6 @@ TEST_CASE("orifice_crown_3d_an_orifice_at_45_degrees_drains_the_same_way") {
   const double projected = 81e-6 * std::sqrt(2.0);
   CHECK(u.open_area > 0.5 * projected);
   CHECK(u.open_area < 2.0 * projected);
-}
-
-TEST_CASE("orifice_crown_3d_pipe_on_a_2d_cartesian_grid_is_refused") {
-  using namespace sinkhole;
-  // the bad-input case of tests/inputs (sinkhole-run refuses it at scene setup)
-  std::ifstream f(SINKHOLE_SOURCE_DIR "/tests/inputs/scenes/bad/pipe_on_a_cartesian_grid.toml");
-  REQUIRE(f.good());
-  std::stringstream ss;
-  ss << f.rdbuf();
-  const std::string text = ss.str();
-  const scene::Config c = scene::load_scene_config(text, "pipe-2d.toml");
-  const auto g = scene::read_geometry<2>(c);
-  struct Ctx2 {
-    const scene::Config& config;
-    const scene::SceneGeometry<2>& geometry;
-    double surface;
-  } ctx{c, g, g.bed_height};
-  scene::DarcyFlow<>::State<2, Cartesian<2>> st;
-  CHECK_THROWS_WITH_AS(st.build_cartesian(ctx, 0.002), doctest::Contains("Cartesian grid would let the water"),
-                       sinkhole::Error);
 }
 
 TEST_CASE("orifice_crown_3d_refuses_a_grid_too_coarse_for_the_orifice") {

@@ -86,8 +86,16 @@ struct Walls {
         for (int a = 0; a < up; ++a) sys.add_wall(dem::Wall<Dim>::plane(g.hi, -Vec<Dim>::Unit(a)));
         return;
       }
-      const std::size_t first = sys.walls().add_box(g.lo, g.hi, true);
-      defect_wall = g.place == DefectPlace::side ? first : first + 2 * static_cast<std::size_t>(up);
+      std::size_t first = 0;
+      if (g.periodic_y) {  // walls at x = 0 and box.width and the floor; y is periodic
+        first = sys.add_wall(dem::Wall<Dim>::plane(g.lo, Vec<Dim>::Unit(0)));
+        sys.add_wall(dem::Wall<Dim>::plane(g.hi, -Vec<Dim>::Unit(0)));
+        const std::size_t floor = sys.add_wall(dem::Wall<Dim>::plane(g.lo, Vec<Dim>::Unit(up)));
+        defect_wall = g.place == DefectPlace::side ? first : floor;
+      } else {
+        first = sys.walls().add_box(g.lo, g.hi, true);
+        defect_wall = g.place == DefectPlace::side ? first : first + 2 * static_cast<std::size_t>(up);
+      }
       if (g.has_pipe()) {  // closed while packing (the packing fills only the space outside it)
         defect_wall = sys.add_wall(dem::Wall<Dim>::pipe(g.pipe_centre, g.pipe_radius));
       }
@@ -178,7 +186,7 @@ struct DarcyFlow {
         s.porosity.wedge_angle = g.wedge ? 0.5 * constants::pi : 2.0 * constants::pi;
         s.porosity.wedge_mid_azimuth = g.wedge ? 0.25 * constants::pi : 0.0;
       } else if constexpr (!polar) {
-        for (int a = 0; a < Dim - 1; ++a) s.porosity.periodic[a] = g.periodic;
+        for (int a = 0; a < Dim - 1; ++a) s.porosity.periodic[a] = g.periodic_along(a);
       }
       s.far_field = far_field_;
       s.sealed = sealed_;
@@ -216,15 +224,13 @@ struct DarcyFlow {
     }
 
     // Cartesian cells of size h over the bed (box x floor..surface); head on top, the defect on
-    // the floor or the side wall, the optional floor inlet; 3D pipe scenes drain into the pipe's
+    // the floor or the side wall, the optional floor inlet; pipe scenes drain into the pipe's
     // cells (drain_pipe).
     template <class Ctx>
     void build_cartesian(Ctx& ctx, double h) {
       const auto& g = ctx.geometry;
       const auto& c = ctx.config;
       constexpr int up = Dim - 1;
-      require(Dim == 3 || !g.has_pipe(), c.where("pipe.radius") + ": a Cartesian grid would let the water through the pipe's "
-                                                                  "interior; pipe scenes use darcy.grid = \"polar\" (2D)");
       typename darcy::Grid<Coord>::Point lo{}, hi{};
       typename darcy::Grid<Coord>::Index n{};
       for (int a = 0; a < Dim; ++a) {
@@ -232,28 +238,29 @@ struct DarcyFlow {
         hi[a] = a == up ? ctx.surface : g.hi[a];
         n[a] = std::max(1, static_cast<int>(std::lround((hi[a] - lo[a]) / h)));
       }
-      if (Dim == 3 && g.has_pipe()) {
-        require(g.place == DefectPlace::pipe, c.where("defect.kind") + ": a 3D pipe scene with water drains "
+      if (g.has_pipe()) {
+        require(g.place == DefectPlace::pipe, c.where("defect.kind") + ": a pipe scene with water drains "
                                               "through the pipe's defect (defect.kind = \"pipe\")");
         require(!g.has_inlet(), c.where("water.inlet_head") + ": a pipe scene has no floor inlet");
         // across (x) and along (y) the pipe: cells of D / ceil(D / h) with edges on the defect's
         // rim (its footprint is then whole faces: D x D open at the crown), the same width out
-        // to the walls (the last cell on each side 0.5 to 1.5 of it); the vertical is uniform
+        // to the walls (the last cell on each side 0.5 to 1.5 of it); a slot (a slit along the
+        // whole pipe) and the vertical are uniform
+        const bool slit = g.defect.shape == dem::DefectShape::slot;
         std::array<std::vector<double>, Dim> e;
         for (int a = 0; a < Dim; ++a)
-          e[a] = a == up ? darcy::uniform_edges(lo[a], hi[a], n[a])
-                         : darcy::refined_edges(lo[a], hi[a], g.defect_centre[a] - 0.5 * g.defect.size,
-                                                g.defect_centre[a] + 0.5 * g.defect.size, h, 1.0);
+          e[a] = a == up || (slit && a == 1) ? darcy::uniform_edges(lo[a], hi[a], n[a])
+                                              : darcy::refined_edges(lo[a], hi[a], g.defect_centre[a] - 0.5 * g.defect.size,
+                                                                     g.defect_centre[a] + 0.5 * g.defect.size, h, 1.0);
         flow_ = std::make_unique<Flow>(darcy::Grid<Coord>(Coord{}, std::move(e)));
       } else {
         flow_ = std::make_unique<Flow>(darcy::Grid<Coord>::uniform(Coord{}, lo, hi, n));
       }
       top_ = flow_->boundary().add_head("water", darcy::Side{up, true}, 0.0);
-      if constexpr (Dim == 3)
-        if (g.has_pipe()) {
-          drain_pipe(ctx);
-          return;
-        }
+      if (g.has_pipe()) {
+        drain_pipe(ctx);
+        return;
+      }
       const double half = 0.5 * g.defect.size;
       auto inside = [&](const Vec<Dim>& x, int skip) {
         const bool circle = g.defect.shape == dem::DefectShape::circle;
@@ -289,8 +296,9 @@ struct DarcyFlow {
     // with a sand cell whose face centre lies in the defect's footprint, else sealed (the pipe
     // wall). The footprint is measured as the DEM wall measures its hole (dem/walls/wall.hpp), in
     // the pipe's frame at the defect centre: u along the tangent (-sin a, cos a) of the cross
-    // section, w along the axis (y), on the defect's side of the axis (radial component > 0):
-    // |u|, |w| < D/2 (square) or u^2 + w^2 < (D/2)^2 (circle), at the face centre. Any defect
+    // section, w along the axis (3D: y), on the defect's side of the axis (radial component > 0):
+    // |u| < D/2 (a slot: 2D, or a slit along the whole 3D pipe), |u|, |w| < D/2 (square) or
+    // u^2 + w^2 < (D/2)^2 (circle), at the face centre. Any defect
     // angle alpha works (read_geometry keeps the defect above the floor; away from the crown the
     // footprint is a staircase of whole faces). Sand cells cut by the pipe's surface
     // measure their porosity over the part outside the pipe (the excluded fraction, from 8 x 8
@@ -311,7 +319,8 @@ struct DarcyFlow {
       auto in_footprint = [&](const Vec<Dim>& x) {
         const double a = x[0] - g.pipe_centre[0], b = x[up] - g.pipe_centre[up];
         if (a * ca + b * sa <= 0.0) return false;  // the far side of the pipe
-        const double u = -a * sa + b * ca, w = x[1] - g.defect_centre[1];
+        const double u = -a * sa + b * ca, w = Dim == 3 ? x[1] - g.defect_centre[1] : 0.0;
+        if (g.defect.shape == dem::DefectShape::slot) return std::abs(u) < rim;
         if (g.defect.shape == dem::DefectShape::circle) return u * u + w * w < rim * rim;
         return std::abs(u) < rim && std::abs(w) < rim;
       };

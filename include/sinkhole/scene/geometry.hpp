@@ -21,7 +21,8 @@ struct SceneGeometry {
   using VecD = Vec<Dim>;
   static constexpr int up = Dim - 1;
   VecD lo = VecD::Zero(), hi = VecD::Zero();  // the container
-  bool periodic = false;
+  bool periodic = false;                      // every horizontal side periodic (no side walls)
+  bool periodic_y = false;                    // 3D: only the sides y = 0, depth (along the pipe)
   bool wedge = false;                         // 3D: the quarter x, y >= 0 of a 2 width square box,
                                               // its sides x = 0, y = 0 rotationally periodic
   double bed_height = 0, diameter = 0, spread = 0, density = 0, porosity = 0;
@@ -46,6 +47,8 @@ struct SceneGeometry {
   double copies() const { return wedge ? 4.0 : 1.0; }
   bool has_inlet() const { return inlet_head != 0.0 || inlet_rate != 0.0; }
   bool has_pipe() const { return pipe_radius > 0.0; }
+  /// Whether horizontal axis a (< up) is periodic.
+  bool periodic_along(int a) const { return periodic || (periodic_y && a == 1); }
   /// Horizontal distance of x from the defect's axis (floor) or from its wall (side, x).
   double distance_from_defect(const VecD& x) const {
     if (place == DefectPlace::side) return x[0] - lo[0];
@@ -66,9 +69,14 @@ SceneGeometry<Dim> read_geometry(const Config& c) {
   g.hi[up] = H;
   g.periodic = c.flag("box.periodic");
   g.wedge = c.flag("box.wedge");
+  g.periodic_y = c.flag("box.periodic_y");
+  if (g.periodic_y) {
+    require(Dim == 3, c.where("box.periodic_y") + ": only a 3D box has sides along y");
+    require(!g.periodic, c.where("box.periodic_y") + ": box.periodic already makes every side periodic");
+  }
   if (g.wedge) {
     require(Dim == 3, c.where("box.wedge") + ": a rotationally periodic wedge is a 3D scene");
-    require(!g.periodic, c.where("box.wedge") + ": a wedge scene cannot also be periodic (box.periodic)");
+    require(!g.periodic && !g.periodic_y, c.where("box.wedge") + ": a wedge scene cannot also be periodic (box.periodic)");
     require(std::abs(W - D) <= 1e-9 * W, c.where("box.depth") + ": a wedge scene's quarter box is square (box.depth = box.width)");
   }
   g.bed_height = c.si("bed.height");
@@ -120,8 +128,9 @@ SceneGeometry<Dim> read_geometry(const Config& c) {
     require(size > 0.0, c.where("defect.size") + ": an open defect needs a size > 0");
     if constexpr (Dim == 2)
       require(shape == "slot", c.where("defect.shape") + ": a 2D defect is a slot");
-    else
-      require(shape != "slot", c.where("defect.shape") + ": a 3D orifice is a square or a circle");
+    else  // a 3D slot: a slit along the whole pipe (the thesis's slice of a 2D run, Sec. 7.3.2)
+      require(shape != "slot" || g.place == DefectPlace::pipe,
+              c.where("defect.shape") + ": a 3D orifice in a wall is a square or a circle (a slot is a slit along a pipe)");
     g.defect = dem::Defect{shape == "slot" ? dem::DefectShape::slot
                                            : shape == "square" ? dem::DefectShape::square : dem::DefectShape::circle,
                            size};

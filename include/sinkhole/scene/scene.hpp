@@ -315,9 +315,9 @@ private:
     s.safety = cfg_.number("contact.time_step_safety");
     s.threads = static_cast<int>(cfg_.integer("run.threads"));
     dem::Domain<Dim> domain = dem::Domain<Dim>::open();
-    if (geo_.periodic) {
+    if (geo_.periodic || geo_.periodic_y) {
       std::array<bool, Dim> per{};
-      for (int a = 0; a < up; ++a) per[a] = true;
+      for (int a = 0; a < up; ++a) per[a] = geo_.periodic_along(a);
       Vec<Dim> lo = geo_.lo, hi = geo_.hi;
       lo[up] = -geo_.hi[up];
       hi[up] = 2.0 * geo_.hi[up];

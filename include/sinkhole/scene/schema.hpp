@@ -55,12 +55,13 @@ inline Schema scene_schema() {
                        "solver-knob preset (scene/accuracy.hpp): the defaults of the keys marked 'preset'"));
   s.push_back(list_key("effects", "gravity,walls", effect_names(),
                        "effects instantiated at compile time; sinkhole-run offers 2D and 3D [gravity, walls], "
-                       "3D [gravity, walls, darcy, buoyancy], 3D [... , supply] and [... , supply, water-level] on the Cartesian or the axisymmetric grid, 2D [... , supply, water-level] on the Cartesian or (pipe scenes) the Polar grid"));
+                       "3D [gravity, walls, darcy, buoyancy], 3D [... , supply] and [... , supply, water-level] on the Cartesian or the axisymmetric grid, 2D [... , supply, water-level] on the Cartesian or (a pipe on the floor) the Polar grid"));
   // ---- box ----
   s.push_back(quantity_key("box.width", dims::length, "", "container extent along x", 0, inf, false));
   s.push_back(quantity_key("box.depth", dims::length, "0 m", "container extent along y (3D; required > 0 there)", 0, inf));
   s.push_back(quantity_key("box.height", dims::length, "", "container height (vertical)", 0, inf, false));
   s.push_back(bool_key("box.periodic", "false", "horizontal sides periodic (no side walls, no wall friction)"));
+  s.push_back(bool_key("box.periodic_y", "false", "3D: only the sides y = 0 and y = box.depth periodic (along a pipe's axis: a slice of a long pipe), walls at x = 0 and box.width"));
   s.push_back(bool_key("box.wedge", "false", "3D: simulate the quarter x, y >= 0 of a square box 2 x box.width wide, its sides x = 0 and y = 0 rotationally periodic about the vertical axis through (0, 0) (a 90 deg wedge; the floor orifice on that axis); rates are for the whole box"));
   // ---- bed ----
   s.push_back(quantity_key("bed.height", dims::length, "", "bed top above the floor (packing target)", 0, inf, false));
@@ -83,7 +84,7 @@ inline Schema scene_schema() {
   // ---- defect ----
   s.push_back(text_key("defect.kind", "none", {"none", "floor", "side", "pipe"},
                        "where the hole is: none, the floor (centred), the side wall x = 0 (lateral orifice), or the pipe"));
-  s.push_back(text_key("defect.shape", "slot", {"slot", "square", "circle"}, "slot (2D); square or circle (3D)"));
+  s.push_back(text_key("defect.shape", "slot", {"slot", "square", "circle"}, "slot (2D; in 3D a slit along the whole pipe, defect.kind = \"pipe\"); square or circle (3D)"));
   s.push_back(quantity_key("defect.size", dims::length, "0 m", "slot width, square side or circle diameter", 0, inf));
   s.push_back(quantity_key("defect.height", dims::length, "0 m", "side orifice: centre height above the floor", 0, inf));
   s.push_back(quantity_key("defect.offset", dims::length, "0 m", "floor hole: centre offset along x from the box centre"));
