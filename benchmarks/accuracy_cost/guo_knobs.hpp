@@ -18,6 +18,10 @@
 //   guo_tolerance   the Darcy solve's relative residual 1e-4 ... 1e-8 against 1e-12
 //                   (group guo-tolerance); both at the long run's kn = 3e7 N/m, safety 0.5,
 //                   interval 0.01 s
+//   guo_ensemble    the chaos floor as an ensemble: the long run's setting with one grain moved
+//                   by 1 nm, five members moving five different grains (ensemble_*), against the
+//                   unperturbed run; rows ensemble_spread_*: the relative standard deviation of
+//                   all six runs (group guo-ensemble)
 // Error: |Q - Q_ref| / Q_ref, Q the sand rate (least-squares slope of the eroded solid volume
 // over [T/5, T]) and the mean orifice water inflow; the issue admits a softer or longer step for
 // the long guo-run4 run only where the sand rate stays within 5% of the reference here.
@@ -231,6 +235,45 @@ inline std::filesystem::path sweep_guo_tolerance(const KnobOptions& opt) {
     P.tolerance = tol;
     guo_rows(q, "tolerance", tol, run_guo(P, window), ref);
   }
+  return q.path();
+}
+
+/// The chaos floor as an ensemble at the long run's setting: five runs, each with a different
+/// grain moved by 1 nm (at 1/6 ... 5/6 of the grain list), against the unperturbed run, and the
+/// relative standard deviation of the six (what one run's sand and water rates are good for).
+inline std::filesystem::path sweep_guo_ensemble(const KnobOptions& opt) {
+  const double window = guo_window(opt);
+  const int members = opt.quick ? 2 : 5;
+  guo::Params P = guo_long_run(opt);
+  char knob[240];
+  std::snprintf(knob, sizeof knob, "knob: ensemble member (grain moved by 1 nm at member/%d of the grain list) at kn = ks = "
+                                   "%.3g N/m, dt = 0.5 sqrt(m/k), interval 0.01 s; reference: the unperturbed run",
+                members + 1, P.stiffness);
+  CsvWriter q(opt, "guo_ensemble", guo_comments(knob, window, P.stiffness));
+  const GuoRow ref = run_guo(P, window);
+  std::vector<GuoRow> all{ref};
+  P.nudge = 1e-9;
+  for (int m = 1; m <= members; ++m) {
+    P.nudge_at = static_cast<double>(m) / (members + 1);
+    all.push_back(run_guo(P, window));
+    q.row("ensemble_sand", m, relative_error(all.back().sand, ref.sand), ref.sand, all.back().wall,
+          static_cast<double>(all.back().steps));
+    q.row("ensemble_water", m, relative_error(all.back().water, ref.water), ref.water, all.back().wall,
+          static_cast<double>(all.back().steps));
+  }
+  auto spread = [&](double GuoRow::*rate) {  // relative standard deviation (n - 1)
+    double mean = 0.0, var = 0.0;
+    for (const auto& r : all) mean += r.*rate / static_cast<double>(all.size());
+    for (const auto& r : all) var += (r.*rate - mean) * (r.*rate - mean) / static_cast<double>(all.size() - 1);
+    return std::sqrt(var) / mean;
+  };
+  double wall = 0.0;
+  for (const auto& r : all) wall += r.wall;
+  const double n = static_cast<double>(all.size());
+  q.row("ensemble_spread_sand", n, spread(&GuoRow::sand), ref.sand, wall, static_cast<double>(ref.steps) * n);
+  q.row("ensemble_spread_water", n, spread(&GuoRow::water), ref.water, wall, static_cast<double>(ref.steps) * n);
+  std::printf("  ensemble of %zu: sand spread %.3g%%, water spread %.3g%%\n", all.size(), 100 * spread(&GuoRow::sand),
+              100 * spread(&GuoRow::water));
   return q.path();
 }
 

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   const std::set<std::string> all{"analytical", "darcy", "dem", "dem-dt", "dem-stiffness", "dem-skin", "coupled",
                                   "presets", "coupled-interval", "coupled-porosity", "coupled-tolerance",
                                   "coupled-grain-size", "guo", "guo-stiffness", "guo-dt", "guo-interval",
-                                  "guo-porosity", "guo-tolerance", "dimension"};
+                                  "guo-porosity", "guo-tolerance", "guo-ensemble", "dimension"};
   std::set<std::string> only{"analytical", "darcy", "dem", "coupled"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
                    "  groups: analytical, darcy, dem (dem-dt, dem-stiffness, dem-skin),\n"
                    "          coupled (presets, coupled-interval, coupled-porosity, coupled-tolerance,\n"
                    "          coupled-grain-size), guo (opt-in: guo-stiffness, guo-dt, guo-interval, guo-porosity,\n"
-                   "          guo-tolerance: guo-run4's stiffness, step, coupling-interval, porosity-map x cell and\n"
-                   "          solver-tolerance rows, each 15-70 min of one core; --threads N,\n"
+                   "          guo-tolerance, guo-ensemble: guo-run4's stiffness, step, coupling-interval,\n"
+                   "          porosity-map x cell, solver-tolerance and chaos-ensemble rows, each 10-70 min of\n"
+                   "          one core; --threads N,\n"
                    "          --guo-window T seconds, default 0.05), dimension (opt-in: Run 2D-14_T as disks vs\n"
                    "          its 3D slice, about 15 min on two threads)\n"
                    "  writes one CSV per knob (method, knob_value, error, reference, wall_seconds, work_units)\n"
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
     group("guo-interval", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_interval(opt)}; });
     group("guo-porosity", [&] { return ac::sweep_guo_porosity(opt); });
     group("guo-tolerance", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_tolerance(opt)}; });
+    group("guo-ensemble", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_ensemble(opt)}; });
     group("dimension", [&] { return std::vector<std::filesystem::path>{ac::sweep_dimension(opt)}; });
     const char* bed_groups[] = {"dem-dt", "dem-stiffness", "dem-skin", "presets", "coupled-interval", "coupled-porosity",
                                 "coupled-tolerance", "coupled-grain-size"};

@@ -49,7 +49,8 @@ struct Params {
   double cell = 2.5e-3;       // m, Darcy cell (12 x 10 x 12)
   int threads = 1;
   std::string data;           // the start state (.data or .data.gz); empty = the committed S1 bed
-  double nudge = 0.0;         // m: the middle grain moved along x (a chaos-floor run)
+  double nudge = 0.0;         // m: grain nudge_at moved along x (a chaos-floor run)
+  double nudge_at = 0.5;      // which grain: this fraction of the start state's grain list
   coupling::PorosityMethod porosity = coupling::PorosityMethod::exact;  // the grains -> cells map
   double tolerance = 1e-10;   // Darcy solve, relative residual
 };
@@ -88,8 +89,9 @@ public:
     ss.local_damping = 0.1;
     ss.safety = P.safety;  // a chosen step: the guard still refuses above the limit
     sys_ = std::make_unique<dem::System<3>>(law, law, dem::Domain<3>{}, ss);
+    const auto nudged = static_cast<std::size_t>(P.nudge_at * static_cast<double>(data.size()));
     for (std::size_t i = 0; i < data.size(); ++i)
-      sys_->add_grain({data.x[i] + (i == data.size() / 2 ? P.nudge : 0.0), data.y[i], data.z[i]}, 0.5 * data.diameter[i],
+      sys_->add_grain({data.x[i] + (i == nudged ? P.nudge : 0.0), data.y[i], data.z[i]}, 0.5 * data.diameter[i],
                       data.density[i]);
     sys_->add_wall(dem::Wall<3>::plane({0, 0, 0}, {0, 0, 1}));
     sys_->add_wall(dem::Wall<3>::plane_with_orifice({0, 0, 0}, {1, 0, 0}, {0, y_o, z_o}, {dem::DefectShape::square, D},
