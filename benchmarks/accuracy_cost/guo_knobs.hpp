@@ -83,17 +83,23 @@ inline guo::Params guo_long_run(const KnobOptions& opt) {
 
 /// The common window and case lines of both guo CSVs.
 inline double guo_window(const KnobOptions& opt) { return opt.guo_window > 0 ? opt.guo_window : (opt.quick ? 0.01 : 0.05); }
-inline std::vector<std::string> guo_comments(const std::string& knob, double window, double ref_k) {
-  char w[260], e[200];
+/// reference: what Q_ref is (e.g. "kn = 1e8 N/m at safety 0.2").
+inline std::vector<std::string> guo_comments(const std::string& knob, double window, const std::string& reference) {
+  char w[260];
   std::snprintf(w, sizeof w,
                 "window: the orifice opens at t = 0, run %.3g s, sand rate = slope of the eroded volume over [%.3g, %.3g] s, "
                 "water rate = mean orifice inflow of the samples there", window, window / 5, window);
-  std::snprintf(e, sizeof e, "error: |Q - Q_ref| / Q_ref for the sand rate (_sand, solid volume) and the water rate (_water); "
-                             "reference: kn = %.3g N/m at safety 0.2", ref_k);
+  const std::string e = "error: |Q - Q_ref| / Q_ref for the sand rate (_sand, solid volume) and the water rate (_water); "
+                        "reference: " + reference;
   return {knob,
           "case: guo-run4 (tests/coupling/guo_run4.hpp): the S1 bed of 7,247 grains of 1.5 mm, 10 mm lateral orifice, "
           "water 20 mm above the sand, k0 = 0.025 m/s, DarcyConsistent drag + buoyancy, supply layer, Table 5.1 law",
           w, e, "wall_seconds: wall seconds of the run (threads as given); work_units: time steps"};
+}
+inline std::string stiffness_at(double k, double safety) {
+  char b[80];
+  std::snprintf(b, sizeof b, "kn = %.3g N/m at safety %.2g", k, safety);
+  return b;
 }
 /// A sand and a water row of run r against ref.
 inline void guo_rows(CsvWriter& q, const std::string& method, double knob, const GuoRow& r, const GuoRow& ref) {
@@ -109,7 +115,7 @@ inline std::filesystem::path sweep_guo_stiffness(const KnobOptions& opt) {
   const std::vector<double> big_step = opt.quick ? std::vector<double>{} : std::vector<double>{1e8, 3e7, 1e7, 3e6, 1e6};
   CsvWriter q(opt, "guo_stiffness",
               guo_comments("knob: contact stiffness kn = ks (N/m) at dt = 0.2 sqrt(m/k) (method stiffness_*) and at "
-                           "0.5 sqrt(m/k) (safety0.5_*)", window, ref_k));
+                           "0.5 sqrt(m/k) (safety0.5_*)", window, stiffness_at(ref_k, 0.2)));
   const GuoRow ref = run_guo(ref_k, 0.2, window, opt.threads);
   // the floor: a soft row (1e7 N/m, a third of the reference's cost) against itself nudged
   const double floor_k = opt.quick ? 1e6 : 1e7;
@@ -137,7 +143,7 @@ inline std::filesystem::path sweep_guo_time_step(const KnobOptions& opt) {
   char knob[200];
   std::snprintf(knob, sizeof knob, "knob: time-step safety factor dt / sqrt(m/k) at kn = ks = %.3g N/m (method safety_*) "
                                    "and at %.3g N/m (safety_soft_*)", ref_k, soft_k);
-  CsvWriter q(opt, "guo_time_step", guo_comments(knob, window, ref_k));
+  CsvWriter q(opt, "guo_time_step", guo_comments(knob, window, stiffness_at(ref_k, 0.2)));
   const GuoRow ref = run_guo(ref_k, 0.2, window, opt.threads);
   guo_rows(q, "safety", 0.2, ref, ref);
   const auto row = [&](const std::string& method, double k, double f) {
@@ -163,7 +169,7 @@ inline std::filesystem::path sweep_guo_interval(const KnobOptions& opt) {
   char knob[200];
   std::snprintf(knob, sizeof knob, "knob: coupling interval (s) at kn = ks = %.3g N/m, dt = 0.5 sqrt(m/k); reference: "
                                    "the interval %.3g s (not the stiffness)", k, finest);
-  CsvWriter q(opt, "guo_interval", guo_comments(knob, window, k));
+  CsvWriter q(opt, "guo_interval", guo_comments(knob, window, "the interval 1e-4 s (quick: 1e-3 s)"));
   const GuoRow ref = run_guo(k, safety, window, opt.threads, 0.0, finest);
   q.row("interval_sand", finest, 0.0, ref.sand, ref.wall, static_cast<double>(ref.steps));
   q.row("interval_water", finest, 0.0, ref.water, ref.wall, static_cast<double>(ref.steps));
@@ -190,8 +196,8 @@ inline std::vector<std::filesystem::path> sweep_guo_porosity(const KnobOptions& 
   std::snprintf(knob, sizeof knob, "knob: Darcy cell size (grain diameters, d_p = 1.5 mm) per porosity map at kn = ks = "
                                    "%.3g N/m, dt = 0.5 sqrt(m/k), interval 0.01 s; reference: the exact map on cells of 1 d_p",
                 P.stiffness);
-  CsvWriter sand(opt, "guo_porosity_sand", guo_comments(knob, window, P.stiffness));
-  CsvWriter water(opt, "guo_porosity_water", guo_comments(knob, window, P.stiffness));
+  CsvWriter sand(opt, "guo_porosity_sand", guo_comments(knob, window, "the exact map on cells of 1 d_p"));
+  CsvWriter water(opt, "guo_porosity_water", guo_comments(knob, window, "the exact map on cells of 1 d_p"));
   P.cell = cells.front() * d;
   const GuoRow ref = run_guo(P, window);
   GuoRow at_default;
@@ -227,7 +233,7 @@ inline std::filesystem::path sweep_guo_tolerance(const KnobOptions& opt) {
   char knob[200];
   std::snprintf(knob, sizeof knob, "knob: Darcy solve tolerance (relative residual) at kn = ks = %.3g N/m, dt = 0.5 sqrt(m/k), "
                                    "interval 0.01 s, cells 2.5 mm; reference: 1e-12", P.stiffness);
-  CsvWriter q(opt, "guo_tolerance", guo_comments(knob, window, P.stiffness));
+  CsvWriter q(opt, "guo_tolerance", guo_comments(knob, window, "the tolerance 1e-12"));
   P.tolerance = 1e-12;
   const GuoRow ref = run_guo(P, window);
   guo_rows(q, "tolerance", P.tolerance, ref, ref);
@@ -249,7 +255,7 @@ inline std::filesystem::path sweep_guo_ensemble(const KnobOptions& opt) {
   std::snprintf(knob, sizeof knob, "knob: ensemble member (grain moved by 1 nm at member/%d of the grain list) at kn = ks = "
                                    "%.3g N/m, dt = 0.5 sqrt(m/k), interval 0.01 s; reference: the unperturbed run",
                 members + 1, P.stiffness);
-  CsvWriter q(opt, "guo_ensemble", guo_comments(knob, window, P.stiffness));
+  CsvWriter q(opt, "guo_ensemble", guo_comments(knob, window, "the unperturbed run"));
   const GuoRow ref = run_guo(P, window);
   std::vector<GuoRow> all{ref};
   P.nudge = 1e-9;
