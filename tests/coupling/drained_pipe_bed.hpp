@@ -34,6 +34,19 @@ inline std::string with_key(std::string text, const std::string& key, const std:
   return text;
 }
 
+/// The scene as a small block: box.depth and box.height replaced, bed.height (now bed_was)
+/// lowered to bed, contacts at 1e5 N/m (so that a few ms cost seconds). Values are TOML strings.
+inline std::string small_block(std::string text, const std::string& depth, const std::string& box_height,
+                               const std::string& bed_was, const std::string& bed) {
+  text = with_key(text, "depth", "\"" + depth + "\"");
+  text = with_key(text, "height", "\"" + box_height + "\"");  // [box] height: the first `height` key
+  const std::string old_bed = "\nheight = \"" + bed_was + "\"";
+  REQUIRE(text.find(old_bed) != std::string::npos);
+  text.replace(text.find(old_bed), old_bed.size(), "\nheight = \"" + bed + "\"");
+  text = with_key(text, "normal_stiffness", "\"1e5 N/m\"");
+  return with_key(text, "shear_stiffness", "\"1e5 N/m\"");
+}
+
 /// What build_cartesian reads from the setup context.
 template <int Dim>
 struct GridContext {

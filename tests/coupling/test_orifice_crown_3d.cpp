@@ -95,14 +95,7 @@ TEST_CASE("orifice_crown_3d_small_block_with_grains_drains_into_the_pipe_through
   using namespace orifice_crown_3d_test;
   // the scene's pipe, orifice, sand and water in a 12 mm slice along the pipe with 7 mm of sand
   // over the crown (a few thousand grains), contacts at 1e5 N/m so that a few ms cost seconds
-  std::string text = scene_text();
-  text = with_key(text, "depth", "\"12 mm\"");
-  text = with_key(text, "height", "\"60 mm\"");  // [box] height: the first `height` key
-  const std::string bed = "\nheight = \"65 mm\"";
-  REQUIRE(text.find(bed) != std::string::npos);
-  text.replace(text.find(bed), bed.size(), "\nheight = \"32 mm\"");
-  text = with_key(text, "normal_stiffness", "\"1e5 N/m\"");
-  text = with_key(text, "shear_stiffness", "\"1e5 N/m\"");
+  const std::string text = drained_pipe::small_block(scene_text(), "12 mm", "60 mm", "65 mm", "32 mm");
   using Block = scene::Scene<3, Cartesian<3>, scene::Gravity, scene::Walls, scene::DarcyFlow<>, scene::Buoyancy,
                              scene::Supply>;
   Block s(scene::load_scene_config(text, "orifice-crown-3d-block.toml"));

@@ -51,15 +51,7 @@ TEST_CASE("slot_slice_3d_uniform_bed_drains_per_metre_as_the_2d_scene_on_the_car
 TEST_CASE("slot_slice_3d_thin_shallow_slice_loses_grains_through_the_slit_into_the_pipe") {
   using namespace slot_slice_test;
   // the scene's pipe, slit and water in a 6 mm slice (four grains) with 7 mm of sand over the crown
-  std::string text = slice_text();
-  text = with_key(text, "depth", "\"6 mm\"");
-  text = with_key(text, "height", "\"40 mm\"");  // [box] height: the first `height` key
-  const std::string bed = "\nheight = \"60 mm\"";
-  REQUIRE(text.find(bed) != std::string::npos);
-  text.replace(text.find(bed), bed.size(), "\nheight = \"32 mm\"");
-  text = with_key(text, "normal_stiffness", "\"1e5 N/m\"");
-  text = with_key(text, "shear_stiffness", "\"1e5 N/m\"");
-  text = with_key(text, "threads", "1");
+  const std::string text = with_key(drained_pipe::small_block(slice_text(), "6 mm", "40 mm", "60 mm", "32 mm"), "threads", "1");
   using Slice = scene::Scene<3, Cartesian<3>, scene::Gravity, scene::Walls, scene::DarcyFlow<>, scene::Buoyancy,
                              scene::Supply, scene::WaterLevel>;
   Slice s(scene::load_scene_config(text, "slot-3d-slice-thin.toml"));
