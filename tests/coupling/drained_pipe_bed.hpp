@@ -110,4 +110,14 @@ UniformBed uniform_bed(const std::string& text, double h) {
   return u;
 }
 
+/// Q_w finite and positive; what enters through the sand surface enters the pipe (the water
+/// balance); none of it through the sealed pipe wall.
+inline void check_drains_through_the_defect_only(const UniformBed& u) {
+  REQUIRE(std::isfinite(u.q_w));
+  CHECK(u.q_w > 0.0);
+  CHECK(std::abs(u.top_inflow - u.q_w) < 1e-8 * u.q_w);
+  CHECK(std::abs(u.imbalance) < 1e-8 * u.q_w);
+  CHECK(std::abs(u.sealed_inflow) < 1e-6 * u.q_w);
+}
+
 }  // namespace drained_pipe

@@ -40,14 +40,8 @@ TEST_CASE("orifice_crown_3d_uniform_bed_takes_the_surface_inflow_through_the_ori
     MESSAGE("orifice-crown-3d uniform bed, h = " << h * 1e3 << " mm: " << u.cells << " cells, open faces "
                                                 << u.open_area * 1e6 << " mm^2, Q_w = " << u.q_w << " m^3/s, surface inflow "
                                                 << u.top_inflow << ", into sealed cells " << u.sealed_inflow);
-    // (c) finite and positive
-    REQUIRE(std::isfinite(u.q_w));
-    CHECK(u.q_w > 0.0);
-    // (a) the water balance: what enters through the sand surface enters the pipe
-    CHECK(std::abs(u.top_inflow - u.q_w) < 1e-8 * u.q_w);
-    CHECK(std::abs(u.imbalance) < 1e-8 * u.q_w);
-    // (b) the sealed pipe wall
-    CHECK(std::abs(u.sealed_inflow) < 1e-6 * u.q_w);
+    // (c) finite and positive, (a) the water balance, (b) the sealed pipe wall
+    drained_pipe::check_drains_through_the_defect_only(u);
     // the open faces: the 9 mm square's 81 mm^2 at the crown plus the staircase's side faces
     CHECK(u.open_area >= 81e-6 * (1.0 - 1e-9));
     CHECK(u.open_area < 1.5 * 81e-6);
@@ -67,9 +61,7 @@ TEST_CASE("orifice_crown_3d_an_orifice_at_45_degrees_drains_the_same_way") {
   // horizontal and vertical faces, about D^2 (cos a + sin a) of them
   const UniformBed u = uniform_bed(0.003, with_key(scene_text(), "angle", "\"45 deg\""));
   MESSAGE("alpha = 45 deg, h = 3 mm: open faces " << u.open_area * 1e6 << " mm^2, Q_w = " << u.q_w << " m^3/s");
-  CHECK(u.q_w > 0.0);
-  CHECK(std::abs(u.top_inflow - u.q_w) < 1e-8 * u.q_w);
-  CHECK(std::abs(u.sealed_inflow) < 1e-6 * u.q_w);
+  drained_pipe::check_drains_through_the_defect_only(u);
   const double projected = 81e-6 * std::sqrt(2.0);
   CHECK(u.open_area > 0.5 * projected);
   CHECK(u.open_area < 2.0 * projected);

@@ -33,13 +33,8 @@ TEST_CASE("slot_slice_3d_uniform_bed_drains_per_metre_as_the_2d_scene_on_the_car
                                        << " mm per m, Q_w " << u2.q_w << " m^2/s; 3D slice " << u3.cells << " cells, "
                                        << u3.open_faces << " faces of " << u3.open_area * 1e6 << " mm^2, Q_w " << u3.q_w
                                        << " m^3/s = " << u3.q_w / depth << " m^2/s per m");
-  for (const auto& u : {u2, u3}) {
-    REQUIRE(std::isfinite(u.q_w));
-    CHECK(u.q_w > 0.0);
-    CHECK(std::abs(u.top_inflow - u.q_w) < 1e-8 * u.q_w);
-    CHECK(std::abs(u.imbalance) < 1e-8 * u.q_w);
-    CHECK(std::abs(u.sealed_inflow) < 1e-6 * u.q_w);
-  }
+  drained_pipe::check_drains_through_the_defect_only(u2);
+  drained_pipe::check_drains_through_the_defect_only(u3);
   // the 9 mm slot's faces at the crown (cells of exactly 3 mm over it) plus the staircase's sides
   CHECK(u2.open_area >= 9e-3 * (1.0 - 1e-9));
   CHECK(u2.open_area < 1.5 * 9e-3);
