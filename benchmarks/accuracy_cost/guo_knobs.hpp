@@ -15,7 +15,7 @@
 //   guo_porosity_{sand,water}  porosity map (exact, subsampled, measurement sphere) x Darcy cell
 //                   1 ... 5 d_p against the exact map on cells of 1 d_p, and the chaos floor
 //                   (group guo-porosity)
-//   guo_tolerance   the Darcy solve's relative residual 1e-4 ... 1e-8 against 1e-12
+//   guo_tolerance   the Darcy solve's relative residual 1e-4 ... 1e-10 against 1e-12
 //                   (group guo-tolerance); both at the long run's kn = 3e7 N/m, safety 0.5,
 //                   interval 0.01 s
 //   guo_ensemble    the chaos floor as an ensemble: the long run's setting with one grain moved
@@ -25,9 +25,9 @@
 // Error: |Q - Q_ref| / Q_ref, Q the sand rate (least-squares slope of the eroded solid volume
 // over [T/5, T]) and the mean orifice water inflow; the issue admits a softer or longer step for
 // the long guo-run4 run only where the sand rate stays within 5% of the reference here.
-// Opt-in (`--only guo`, or one of its two groups): about 40 + 30 min of one core at T = 0.05 s
-// (the 1e8 N/m reference alone is 1.15e6 steps, about 12 min). `--threads N` runs each row on N
-// OpenMP threads (bit-identical results).
+// Opt-in (`--only guo`, or one of its groups): about 40 + 30 + 25 + 40 + 15 + 15 min of one core
+// at T = 0.05 s (the 1e8 N/m reference alone is 1.15e6 steps, about 12 min). `--threads N` runs
+// each row on N OpenMP threads (bit-identical results within one build).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
