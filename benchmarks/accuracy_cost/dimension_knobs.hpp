@@ -13,7 +13,7 @@
 // lost between the window's ends over its length, the water rate the mean slot inflow; window
 // [T/5, T] of a run of T = 0.05 s (quick: 0.01 s) from the packed bed, the slot opening at t = 0.
 // Error: |Q - Q_3D| / Q_3D. Wall seconds: the whole run, packing included (the slice packs in
-// minutes); work units: particle-steps. Opt-in (`--only dimension`): about 15 min on two threads.
+// minutes); work units: particle-steps. Opt-in (`--only dimension`): about 8 min on two threads.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
                    "          porosity-map x cell, solver-tolerance and chaos-ensemble rows, each 10-70 min of\n"
                    "          one core; --threads N,\n"
                    "          --guo-window T seconds, default 0.05), dimension (opt-in: Run 2D-14_T as disks vs\n"
-                   "          its 3D slice, about 15 min on two threads)\n"
+                   "          its 3D slice, about 8 min on two threads)\n"
                    "  writes one CSV per knob (method, knob_value, error, reference, wall_seconds, work_units)\n"
                    "  under DIR (default results/accuracy_cost); --quick: fewer points, shorter timing and window\n";
       return 0;
