@@ -115,8 +115,10 @@ void BM_ExplicitB1(benchmark::State& state) {
     benchmark::DoNotOptimize(flow.head().data());
   }
   const double N = static_cast<double>(flow.size());
-  // bytes per cell update (each array streamed once; stencil neighbours come from cache): read
-  // phi, the factor dt/(n beta_f gamma) and Dim conductivities, write phi_new (no source here)
+  // bytes per cell update of a one-step sweep (each array streamed once; stencil neighbours come
+  // from cache): read phi, the factor dt/(n beta_f gamma) and Dim conductivities, write phi_new
+  // (no source here). advance_explicit sweeps two steps at a time, so the memory traffic per
+  // update is about half of this and bandwidth_fraction is an effective figure.
   const double bytes_per_cell = 8.0 * (3 + Dim);
   const double updates = N * steps * static_cast<double>(state.iterations());
   state.counters["cell_updates_per_s"] = updates / cpu;  // per CPU second of this thread
@@ -130,7 +132,7 @@ void BM_ExplicitB1(benchmark::State& state) {
   state.counters["bandwidth_fraction"] = updates * bytes_per_cell / cpu / triad;
 }
 BENCHMARK_TEMPLATE(BM_ExplicitB1, 2)->Name("BM_ExplicitB1<Cartesian<2>>")->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_TEMPLATE(BM_ExplicitB1, 3)->Name("BM_ExplicitB1<Cartesian<3>>")->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_ExplicitB1, 3)->Name("BM_ExplicitB1<Cartesian<3>>")->Arg(100)->Arg(160)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 template <int Dim>
 void BM_Steady(benchmark::State& state, int n, LinearSolver solver) {

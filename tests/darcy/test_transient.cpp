@@ -208,3 +208,55 @@ TEST_CASE("precomputed_b1_rows_equal_the_direct_eq_b1_bracket") {
     CHECK(detail::b1_row_rate(row, f.head.data()) == doctest::Approx(direct).epsilon(1e-10).scale(std::abs(direct) + 1));
   }
 }
+
+namespace {
+// A uniform Cartesian box with random k and n, a head on top, a defect on the x = 0 side, two
+// fixed cells and a source: every kind of cell the explicit kernels treat differently.
+template <int Dim>
+Flow<Cartesian<Dim>> random_box(const std::array<int, Dim>& cells) {
+  typename Cartesian<Dim>::Point hi{};
+  for (int a = 0; a < Dim; ++a) hi[a] = 0.01 * cells[static_cast<std::size_t>(a)];
+  Flow<Cartesian<Dim>> flow(Grid<Cartesian<Dim>>::uniform({}, {}, hi, cells), 0.02, 0.4);
+  flow.boundary().add_head("water", {Dim - 1, true}, 0.2);
+  flow.boundary().add_defect("orifice", {0, false}, [](const Vec<Dim>& x) { return x[Dim - 1] < 0.03; });
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto& f = flow.fields();
+  for (std::size_t c = 0; c < flow.size(); ++c) {
+    for (int a = 0; a < Dim; ++a) f.conductivity[a][c] = 0.01 + 0.02 * u(rng);
+    f.porosity[c] = 0.35 + 0.1 * u(rng);
+    f.head[c] = 0.1 + 0.1 * u(rng);
+    f.source[c] = c % 7 == 0 ? 1e-3 * (u(rng) - 0.5) : 0.0;
+  }
+  flow.boundary().fix_cell(flow.size() / 2, 0.05);
+  flow.boundary().fix_cell(flow.size() / 3 + 1, 0.15);
+  return flow;
+}
+
+template <int Dim>
+void check_paired_steps_equal_single_steps(const std::array<int, Dim>& cells, long steps) {
+  auto paired = random_box<Dim>(cells), single = random_box<Dim>(cells);
+  const std::vector<double> start = paired.head();
+  const double dt = 0.9 * paired.explicit_step_limit();
+  paired.step_explicit(dt, steps);  // two steps per sweep (the last one alone when steps is odd)
+  for (long s = 0; s < steps; ++s) single.step_explicit(dt, 1);
+  CHECK(paired.time() == single.time());
+  std::size_t differ = 0;
+  double moved = 0.0;
+  for (std::size_t c = 0; c < paired.size(); ++c) {
+    differ += paired.head()[c] != single.head()[c];
+    moved = std::max(moved, std::abs(paired.head()[c] - start[c]));
+  }
+  CHECK(differ == 0);
+  CHECK(moved > 1e-3);  // the heads did evolve
+}
+}  // namespace
+
+TEST_CASE("explicit_b1_two_steps_per_sweep_give_the_bits_of_single_steps") {
+  // the fused sweep (a wavefront of two steps over the slabs of a uniform Cartesian grid) must
+  // reproduce step-by-step Eq. B.1 exactly: boundary rows, fixed cells, sources, odd counts
+  check_paired_steps_equal_single_steps<2>({9, 7}, 21);
+  check_paired_steps_equal_single_steps<2>({5, 3}, 8);
+  check_paired_steps_equal_single_steps<3>({8, 6, 5}, 21);
+  check_paired_steps_equal_single_steps<3>({4, 3, 3}, 64);
+}

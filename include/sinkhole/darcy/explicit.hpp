@@ -15,6 +15,10 @@
 //     dt <= n beta_f gamma / (2 sum_a k_a / dx_a^2)        (minimum over the free cells),
 // and a step above it is refused with an Error that quotes the limit.
 //
+// On uniform Cartesian grids the interior cells go through a vectorised row kernel and, where no
+// boundary level varies in time, two steps share one sweep over the slabs (the same bits as one
+// step at a time; each array then streams from memory once per two steps).
+//
 // ExplicitScheme::conservative is the same forward-Euler step on the finite-volume operator
 // (harmonic-mean faces); its limit is the Gershgorin bound of that operator (equal to E15 on a
 // uniform grid).
@@ -285,56 +289,70 @@ SINKHOLE_DARCY_AVX2_CLONES inline void b1_row_uniform(std::size_t m, const doubl
   }
 }
 
-/// Fast interior update for uniform Cartesian grids (exactly Eq. B.1); returns false if not
-/// applicable. Boundary cells are left to the general path.
+/// Eq. B.1 on the interior cells of a uniform Cartesian grid, one slab at a time (a plane of
+/// constant z in 3D, a row of constant y in 2D): `applies` is false for any other grid, and the
+/// boundary cells are left to the general path.
 template <class Coord>
-bool b1_interior_uniform(const Grid<Coord>& g, const Fields<Coord::dim>& f, const std::vector<double>& factor,
-                         bool has_source, const std::vector<double>& phi, std::vector<double>& out) {
-  constexpr int Dim = Coord::dim;
-  if constexpr (!std::is_same_v<Coord, Cartesian<Dim>>) {
-    return false;
-  } else {
-    for (int a = 0; a < Dim; ++a)
-      if (!g.is_uniform(a) || g.cells(a) < 3) return false;
-    std::array<double, Dim> inv_dx2{}, inv_4dx2{};
-    std::array<std::size_t, Dim> st{};
-    for (int a = 0; a < Dim; ++a) {
-      const double dx = g.width(a, 0);
-      inv_dx2[a] = 1.0 / (dx * dx);
-      inv_4dx2[a] = 0.25 / (dx * dx);
-      st[a] = g.stride(a);
-    }
-    const double* __restrict p = phi.data();
-    const double* __restrict fac = factor.data();  // dt / (n beta_f gamma); 0 in fixed cells
-    const double* __restrict q = f.source.data();
-    double* __restrict o = out.data();
-    const std::size_t n0 = static_cast<std::size_t>(g.cells(0));
-    const double* __restrict kx = f.conductivity[0].data();
-    const double* __restrict ky = f.conductivity[1].data();
-    const double* __restrict kz = f.conductivity[Dim - 1].data();
-    const std::size_t sy = st[1], sz = st[Dim - 1];
-    const double ax2 = inv_dx2[0], ay2 = inv_dx2[1], az2 = inv_dx2[Dim - 1];
-    const double ax4 = inv_4dx2[0], ay4 = inv_4dx2[1], az4 = inv_4dx2[Dim - 1];
-    // Eq. B.1, one row of interior cells (c0 + 1 ... c0 + n0 - 2), pointers per neighbour
-    auto row = [&](std::size_t c, auto source) {
-      b1_row_uniform<Dim, decltype(source)::value>(n0 - 2, p + c, p + c - sy, p + c + sy, p + c - sz, p + c + sz, kx + c,
-                                                   ky + c, ky + c - sy, ky + c + sy, kz + c, kz + c - sz, kz + c + sz,
-                                                   fac + c, q + c, o + c, {ax2, ay2, az2, ax4, ay4, az4});
-    };
-    auto rows = [&](auto source) {
-      if constexpr (Dim == 2) {
-        for (int j = 1; j + 1 < g.cells(1); ++j) row(static_cast<std::size_t>(j) * st[1], source);
-      } else {
-        for (int k = 1; k + 1 < g.cells(2); ++k)
-          for (int j = 1; j + 1 < g.cells(1); ++j)
-            row(static_cast<std::size_t>(j) * st[1] + static_cast<std::size_t>(k) * st[2], source);
+class B1UniformInterior {
+ public:
+  static constexpr int Dim = Coord::dim;
+
+  B1UniformInterior(const Grid<Coord>& g, const Fields<Dim>& f, const std::vector<double>& factor, bool has_source)
+      : g_(g), f_(f), fac_(factor.data()), has_source_(has_source) {
+    if constexpr (!std::is_same_v<Coord, Cartesian<Dim>>) {
+      return;
+    } else {
+      for (int a = 0; a < Dim; ++a)
+        if (!g.is_uniform(a) || g.cells(a) < 3) return;
+      applies_ = true;
+      for (int a = 0; a < Dim; ++a) {
+        const double dx = g.width(a, 0);
+        w_[static_cast<std::size_t>(a)] = 1.0 / (dx * dx);
+        w_[static_cast<std::size_t>(a + 3)] = 0.25 / (dx * dx);
       }
-    };
-    if (has_source) rows(std::true_type{});
-    else rows(std::false_type{});
-    return true;
+      if constexpr (Dim == 2) w_[2] = w_[5] = 0.0;
+    }
   }
-}
+  bool applies() const { return applies_; }
+  /// Slabs along the last axis; slab s holds the cells [s * stride, (s + 1) * stride).
+  int slabs() const { return g_.cells(Dim - 1); }
+  std::size_t slab_stride() const { return g_.stride(Dim - 1); }
+
+  /// out = in + dt / (n beta_f gamma) * (Eq. B.1's bracket) on the interior cells of slab s
+  /// (0 < s < slabs() - 1; nothing otherwise).
+  void slab(int s, const double* in, double* out) const {
+    if (!applies_ || s < 1 || s + 1 >= slabs()) return;
+    if (has_source_) slab_rows<true>(s, in, out);
+    else slab_rows<false>(s, in, out);
+  }
+
+ private:
+  template <bool Source>
+  void slab_rows(int s, const double* p, double* o) const {
+    const std::size_t n0 = static_cast<std::size_t>(g_.cells(0)), sy = g_.stride(1), sz = g_.stride(Dim - 1);
+    const double* kx = f_.conductivity[0].data();
+    const double* ky = f_.conductivity[1].data();
+    const double* kz = f_.conductivity[Dim - 1].data();
+    const double* q = f_.source.data();
+    // Eq. B.1, one row of interior cells (c + 1 ... c + n0 - 2), pointers per neighbour
+    auto row = [&](std::size_t c) {
+      b1_row_uniform<Dim, Source>(n0 - 2, p + c, p + c - sy, p + c + sy, p + c - sz, p + c + sz, kx + c, ky + c,
+                                  ky + c - sy, ky + c + sy, kz + c, kz + c - sz, kz + c + sz, fac_ + c, q + c, o + c, w_);
+    };
+    if constexpr (Dim == 2) {
+      row(static_cast<std::size_t>(s) * sy);
+    } else {
+      for (int j = 1; j + 1 < g_.cells(1); ++j)
+        row(static_cast<std::size_t>(j) * sy + static_cast<std::size_t>(s) * sz);
+    }
+  }
+
+  const Grid<Coord>& g_;
+  const Fields<Dim>& f_;
+  const double* fac_;  // dt / (n beta_f gamma); 0 in fixed cells
+  bool has_source_ = false, applies_ = false;
+  std::array<double, 6> w_{};  // 1/dx_a^2, then 1/(4 dx_a^2), a = x, y, z
+};
 }  // namespace detail
 
 /// Buffers of advance_explicit, kept across calls by the owner (Flow) so that a call allocates
@@ -401,11 +419,16 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
   clean = f.head;
   long clean_steps = 0;
   double clean_time = rep.time;
-  auto run = [&](auto&& one_step) {
-    for (long s = 0; s < steps; ++s) {
-      one_step(s);
-      rep.time += dt;
-      ++rep.steps;
+  // `pair_step`, where given, does two steps in one sweep (bit-identical to two calls of one_step);
+  // pairs keep rep.steps even, so the scans still fall on multiples of check_interval.
+  auto run = [&](auto&& one_step, auto&& pair_step, bool pairs) {
+    for (long s = 0; s < steps;) {
+      const bool pair = pairs && s + 1 < steps;
+      pair ? pair_step(s) : one_step(s);
+      for (long k = 0; k < (pair ? 2 : 1); ++k, ++s) {
+        rep.time += dt;
+        ++rep.steps;
+      }
       if (rep.steps % check_interval != 0 && rep.steps != steps) continue;
       if (detail::first_non_finite(f.head) == npos) {
         clean = f.head;
@@ -437,8 +460,8 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
       factor[c] = bc.is_fixed(c) ? 0.0 : dt * inv_bg / f.porosity[c];
       has_source = has_source || f.source[c] != 0.0;
     }
-    const bool fast = detail::b1_interior_uniform(g, f, factor, has_source, f.head, next);  // also step 0's interior
-    bool interior_ready = fast;
+    const detail::B1UniformInterior<Coord> interior(g, f, factor, has_source);
+    const bool fast = interior.applies();
     std::vector<std::size_t>& rows_cells = ws.rows_cells;
     rows_cells.clear();
     std::array<int, Coord::dim> idx{};  // the cell's indices, advanced like an odometer (no division)
@@ -451,22 +474,53 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
     std::vector<detail::B1Row<Coord::dim>>& rows = ws.rows;
     rows.resize(rows_cells.size());
     bool rows_ready = false;
-    run([&](long) {
+    auto update_rows = [&] {
       bc.update_time(rep.time);
       if (!rows_ready || timed)
         for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = detail::b1_row(g, f, bc, rows_cells[r]);
       rows_ready = true;
-      if (fast && !interior_ready) detail::b1_interior_uniform(g, f, factor, has_source, f.head, next);
-      interior_ready = false;
-      for (std::size_t r = 0; r < rows.size(); ++r)
-        next[rows[r].c] = f.head[rows[r].c] + factor[rows[r].c] * detail::b1_row_rate(rows[r], f.head.data());
+    };
+    auto apply_rows = [&](std::size_t r0, std::size_t r1, const double* in, double* out) {
+      for (std::size_t r = r0; r < r1; ++r) out[rows[r].c] = in[rows[r].c] + factor[rows[r].c] * detail::b1_row_rate(rows[r], in);
+    };
+    auto one_step = [&](long) {
+      update_rows();
+      for (int s = 1; s + 1 < interior.slabs(); ++s) interior.slab(s, f.head.data(), next.data());
+      apply_rows(0, rows.size(), f.head.data(), next.data());
       f.head.swap(next);
-    });
+    };
+    // Two steps in one sweep over the slabs (a wavefront in time): slab s of step 1 (head ->
+    // next), then slab s - 1 of step 2 (next -> head), whose inputs, slabs s - 2 ... s of step 1,
+    // are all done and still in cache; step 1 of slab s + 1 no longer reads head's slab s - 1.
+    // The arrays stream from memory once per two steps. Untimed boundaries only (the rows of
+    // step 2 would need the level at t + dt).
+    std::vector<std::size_t> slab_rows;  // rows [slab_rows[s], slab_rows[s + 1]) lie in slab s
+    if (fast && !timed) {
+      slab_rows.assign(static_cast<std::size_t>(interior.slabs()) + 1, rows.size());
+      for (std::size_t r = rows_cells.size(); r-- > 0;)
+        slab_rows[rows_cells[r] / interior.slab_stride()] = r;
+      for (std::size_t s = slab_rows.size() - 1; s-- > 0;) slab_rows[s] = std::min(slab_rows[s], slab_rows[s + 1]);
+    }
+    auto stage = [&](int s, const double* in, double* out) {
+      interior.slab(s, in, out);
+      apply_rows(slab_rows[static_cast<std::size_t>(s)], slab_rows[static_cast<std::size_t>(s) + 1], in, out);
+    };
+    auto pair_step = [&](long) {
+      update_rows();
+      double* head = f.head.data();
+      double* mid = next.data();
+      for (int s = 0; s < interior.slabs(); ++s) {
+        stage(s, head, mid);
+        if (s > 0) stage(s - 1, mid, head);
+      }
+      stage(interior.slabs() - 1, mid, head);
+    };
+    run(one_step, pair_step, !slab_rows.empty());
   } else {
     StencilSystem<Coord::dim> sys;
     std::vector<double> r(N);
     bool assembled = false;
-    run([&](long) {
+    auto step = [&](long) {
       bc.update_time(rep.time);
       if (!assembled || timed) assemble(g, f, bc, sys);
       if (!assembled) {
@@ -478,7 +532,8 @@ ExplicitReport advance_explicit(const Grid<Coord>& g, Fields<Coord::dim>& f, Bou
       for (std::size_t c = 0; c < N; ++c)
         if (sys.active[c])
           f.head[c] += dt * r[c] / (g.cell_volume(c) * f.porosity[c] * w.compressibility * w.unit_weight);
-    });
+    };
+    run(step, step, false);
   }
   return rep;
 }
