@@ -314,8 +314,11 @@ private:
     return h;
   }
   // The minimum image of a separation (pairs are listed within half a period).
+  static SINKHOLE_DEM_INLINE double minimum_image(double s, double period, double half) {
+    return s > half ? s - period : (s < -half ? s + period : s);
+  }
   static SINKHOLE_DEM_INLINE void minimum_image(VecD& d, const VecD& period, const VecD& half) {
-    for (int a = 0; a < Dim; ++a) {
+    for (int a = 0; a < Dim; ++a) {  // branches: the selects of the scalar form were 1.3x slower here
       if (d[a] > half[a]) d[a] -= period[a];
       else if (d[a] < -half[a]) d[a] += period[a];
     }
@@ -657,16 +660,27 @@ private:
       }
       b.count = 0;
     };
+    double per[Dim], half[Dim];
+    for (int a = 0; a < Dim; ++a) {
+      per[a] = period[a];
+      half[a] = half_period[a];
+    }
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t kb = off[i], ke = off[i + 1];
       const VecD xi = x[i];
       const double ri = r[i];
       for (std::uint32_t q = kb; q < ke; ++q) {
         const std::uint32_t j = nb[q];
-        VecD d = xi - x[j];
-        if constexpr (Periodic) minimum_image(d, period, half_period);
+        // the separation in registers (minimum_image on a VecD went through the stack, and the
+        // partial stores stalled the reload: about half of this loop's time)
+        double d2 = 0.0;
+        for (int a = 0; a < Dim; ++a) {
+          double d = xi[a] - x[j][a];
+          if constexpr (Periodic) d = minimum_image(d, per[a], half[a]);
+          d2 += d * d;
+        }
         const double rs = ri + r[j];
-        const bool touching = d.squaredNorm() < rs * rs;
+        const bool touching = d2 < rs * rs;
         hist[q].keep_if(touching);
         b.i[b.count] = static_cast<std::uint32_t>(i);
         b.j[b.count] = j;
