@@ -18,12 +18,14 @@
 // Threads: OpenMP with `threads` (0 = the OpenMP default); any thread count gives bit-identical
 // trajectories (see neighbor/cell_list.hpp and the fixed-size blocks below).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -288,6 +290,19 @@ private:
   double max_disp2_ = std::numeric_limits<double>::infinity();
   Energy ledger_;
   std::vector<EnergyTally> slab_tally_;
+  // per slab: contact_epoch_ once the slab's rows are done (a copy of the System gets fresh flags)
+  struct SlabFlags {
+    std::vector<std::atomic<std::uint64_t>> flags;
+    SlabFlags() = default;
+    SlabFlags(const SlabFlags& o) : flags(o.flags.size()) {}
+    SlabFlags(SlabFlags&&) noexcept = default;
+    SlabFlags& operator=(const SlabFlags& o) {
+      flags = std::vector<std::atomic<std::uint64_t>>(o.flags.size());
+      return *this;
+    }
+    SlabFlags& operator=(SlabFlags&&) noexcept = default;
+  } slab_done_;
+  std::uint64_t contact_epoch_ = 0;
   std::vector<double> block_acc_;  // per block: local dissipation, external work, dashpot loss
   // viscous parts of the contact force and torque per grain (track_energy): dashpot, and the
   // tangential dashpot while sliding (booked as Coulomb loss)
@@ -515,6 +530,9 @@ private:
       const std::size_t mid = (static_cast<std::size_t>(nl_.slab_start[s]) + nl_.slab_start[s + 1]) / 2;
       return n ? std::min(T - 1, mid * T / n) : 0;
     };
+    if (slab_done_.flags.size() != slabs) slab_done_.flags = std::vector<std::atomic<std::uint64_t>>(slabs);
+    const std::uint64_t epoch = ++contact_epoch_;
+    (void)colours;
     SINKHOLE_DEM_OMP(omp parallel num_threads(threads_) if(par))
     {
 #ifdef _OPENMP
@@ -522,18 +540,17 @@ private:
 #else
       const std::size_t T = 1, me = 0;
 #endif
-      for (std::size_t c = 0; c < colours; ++c) {
-        for (std::size_t s = c; s < slabs; s += colours) {
-          if (owner(s, T) != me) continue;
-          EnergyTally dummy;
-          EnergyTally& tally = Track ? slab_tally_[s] : dummy;
-          if constexpr (!Track && batchable_law<Law>)
-            pair_rows_batched<Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt);
-          else
-            pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
-        }
-        SINKHOLE_DEM_OMP(omp barrier)  // the next colour (or the wall rows) touches these grains
+      for (const std::size_t s : slab_schedule(T, me, owner)) {
+        wait_for_lower_colours(s, epoch);
+        EnergyTally dummy;
+        EnergyTally& tally = Track ? slab_tally_[s] : dummy;
+        if constexpr (!Track && batchable_law<Law>)
+          pair_rows_batched<Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt);
+        else
+          pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
+        slab_done_.flags[s].store(epoch, std::memory_order_release);
       }
+      SINKHOLE_DEM_OMP(omp barrier)  // the wall rows touch the grains of every slab
       if (!walls_.empty()) {
         SINKHOLE_DEM_OMP(omp for schedule(static))
         for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
@@ -554,6 +571,55 @@ private:
       ledger_.dissipated_viscous += sum.dissipated_viscous;
       ledger_.dissipated_friction += sum.dissipated_friction;
     }
+  }
+
+  // Slabs of one colour never share a grain, and a grain's contributions must arrive in colour
+  // order (that fixes the bits for any thread count). Instead of a barrier after each colour, a
+  // slab waits only for the slabs of lower colours that share grains with it: the same order per
+  // grain, but a thread starts its next colour where its own slabs allow, so the threads' loads
+  // balance over the whole loop rather than colour by colour (2 colours of 1e4 grains on a
+  // lattice: 17% of the contact phase was waiting at the colour barrier). Slab s's rows touch
+  // slabs s and s + 1, slab 0's also the last one across a periodic vertical side
+  // (neighbor/cell_list.hpp), so s shares grains with s - 1 and s + 1, and with the wrap slab 0
+  // with the last two slabs.
+  void wait_for_lower_colours(std::size_t s, std::uint64_t epoch) const {
+    const std::size_t slabs = nl_.slab_start.size() - 1, colours = static_cast<std::size_t>(nl_.colours);
+    const std::size_t last = slabs - 1, none = std::numeric_limits<std::size_t>::max();
+    const bool wraps = colours == 3 && slabs >= 3;  // a periodic vertical side
+    const std::size_t shares[4] = {s > 0 ? s - 1 : none, s < last ? s + 1 : none,
+                                   wraps && s == 0 ? last : (wraps && s + 2 >= slabs ? 0 : none),
+                                   wraps && s == 0 ? last - 1 : none};
+    for (const std::size_t nb : shares) {
+      if (nb == none || nb % colours >= s % colours) continue;
+      for (int spin = 0; slab_done_.flags[nb].load(std::memory_order_acquire) != epoch; ++spin) {
+        if (spin > 1000) std::this_thread::yield();  // another thread holds it (or shares our core)
+      }
+    }
+  }
+  // Thread me's slabs in the order it processes them: by colour; within colour 0 the slabs next
+  // to another thread's first (others wait for them), within higher colours those last (they wait
+  // for others).
+  template <class Owner>
+  std::vector<std::size_t> slab_schedule(std::size_t T, std::size_t me, const Owner& owner) const {
+    const std::size_t slabs = nl_.slab_start.size() - 1, colours = static_cast<std::size_t>(nl_.colours);
+    const std::size_t far = slabs + 1;
+    std::vector<std::size_t> mine, gap(slabs, far);  // gap: distance to the nearest slab of another thread
+    for (std::size_t s = 0, last = far; s < slabs; ++s) {
+      if (owner(s, T) != me) last = s;
+      else if (last != far) gap[s] = s - last;
+    }
+    for (std::size_t s = slabs, last = far; s-- > 0;) {
+      if (owner(s, T) != me) last = s;
+      else if (last != far) gap[s] = std::min(gap[s], last - s);
+      if (owner(s, T) == me) mine.push_back(s);
+    }
+    std::sort(mine.begin(), mine.end(), [&](std::size_t a, std::size_t b) {
+      const std::size_t ca = a % colours, cb = b % colours;
+      if (ca != cb) return ca < cb;
+      if (gap[a] != gap[b]) return ca == 0 ? gap[a] < gap[b] : gap[a] > gap[b];
+      return a < b;
+    });
+    return mine;
   }
 
   template <bool Track, bool Periodic>

@@ -18,8 +18,9 @@
 // Deterministic threading: the cell layers along the vertical axis form slabs; a row of slab s
 // only touches grains of slabs s and s+1 (and, across a periodic vertical side, slab 0 touches
 // the last slab). Slabs of one colour (2 colours, or 3 with a periodic vertical side) never
-// share a grain, so they run concurrently without locks, and every grain receives its
-// contributions in an order that does not depend on the number of threads.
+// share a grain, so they run concurrently without locks; a slab starts once the slabs of lower
+// colours that share its grains are done (System::wait_for_lower_colours), so every grain receives
+// its contributions in colour order, whatever the number of threads.
 #include <algorithm>
 #include <array>
 #include <cmath>
