@@ -1,4 +1,6 @@
-// 1 and 2 OpenMP threads give bit-identical trajectories (coloured slabs, fixed-order sums).
+// 1 and 2 OpenMP threads give bit-identical trajectories (coloured slabs, fixed-order sums);
+// also 3 and 4 threads, more than the cores here: a slab waits for the lower-colour slabs of
+// other threads that share its grains, including across a periodic vertical side.
 #include <doctest/doctest.h>
 
 #include <cstring>
@@ -53,9 +55,9 @@ bool bit_equal(const std::vector<V>& a, const std::vector<V>& b) {
 }
 
 template <int Dim>
-void check_one_vs_two_threads(bool periodic_vertical, bool track_energy = true) {
+void check_one_vs_two_threads(bool periodic_vertical, bool track_energy = true, int threads = 2) {
   auto s1 = agitated_bed<Dim>(1, periodic_vertical, track_energy);
-  auto s2 = agitated_bed<Dim>(2, periodic_vertical, track_energy);
+  auto s2 = agitated_bed<Dim>(threads, periodic_vertical, track_energy);
   REQUIRE(s1.size() > 1000);  // above the serial threshold: the parallel path runs
   Gravity<Dim> g;
   for (int k = 0; k < 150; ++k) {
@@ -88,4 +90,9 @@ TEST_CASE("one_and_two_threads_bit_identical_with_periodic_vertical_side") { che
 TEST_CASE("one_and_two_threads_bit_identical_without_energy_tracking") {
   check_one_vs_two_threads<3>(false, false);
   check_one_vs_two_threads<2>(false, false);
+}
+TEST_CASE("one_and_three_or_four_threads_bit_identical_while_slabs_wait_across_threads") {
+  check_one_vs_two_threads<3>(true, false, 3);
+  check_one_vs_two_threads<3>(false, true, 4);
+  check_one_vs_two_threads<2>(false, false, 3);
 }
