@@ -333,7 +333,7 @@ private:
     return s > half ? s - period : (s < -half ? s + period : s);
   }
   static SINKHOLE_DEM_INLINE void minimum_image(VecD& d, const VecD& period, const VecD& half) {
-    for (int a = 0; a < Dim; ++a) {  // branches: the selects of the scalar form were 1.3x slower here
+    for (int a = 0; a < Dim; ++a) {  // branches: selects here made the scalar pair loop 1.3x slower
       if (d[a] > half[a]) d[a] -= period[a];
       else if (d[a] < -half[a]) d[a] += period[a];
     }
@@ -515,7 +515,6 @@ private:
   template <bool Track, bool Periodic>
   void contacts(double dt) {
     const std::size_t slabs = nl_.slab_start.size() - 1;
-    const std::size_t colours = static_cast<std::size_t>(nl_.colours);
     if constexpr (Track) slab_tally_.assign(slabs, EnergyTally{});
     const std::size_t n = p_.size();
     const std::size_t bs = loop_block(Track), nb = (n + bs - 1) / bs;
@@ -532,7 +531,6 @@ private:
     };
     if (slab_done_.flags.size() != slabs) slab_done_.flags = std::vector<std::atomic<std::uint64_t>>(slabs);
     const std::uint64_t epoch = ++contact_epoch_;
-    (void)colours;
     SINKHOLE_DEM_OMP(omp parallel num_threads(threads_) if(par))
     {
 #ifdef _OPENMP
