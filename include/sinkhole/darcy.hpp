@@ -6,6 +6,7 @@
 #include "darcy/explicit.hpp"
 #include "darcy/fields.hpp"
 #include "darcy/flow.hpp"
+#include "darcy/forchheimer.hpp"
 #include "darcy/grid.hpp"
 #include "darcy/linear_solve.hpp"
 #include "darcy/multigrid.hpp"

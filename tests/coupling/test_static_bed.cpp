@@ -82,3 +82,39 @@ TEST_CASE("ergun_drag_with_kozeny_carman_k_is_150_n_over_180_of_the_seepage_forc
   CHECK(ergun_pgf == doctest::Approx(1 - n / 6).epsilon(0.05).scale(0));
   CHECK(stokes < 0.1);  // an isolated sphere's drag ignores the hindrance of its neighbours
 }
+
+TEST_CASE("with_forchheimer_the_darcy_consistent_drag_is_still_gamma_w_i_V_and_the_flow_follows_ergun") {
+  // The seepage force is the head the water loses, whatever the flow law; the flow through the
+  // bed falls below Darcy's by the closed-form root of i = q/k + b q^2 (i = 0.3, k0 = 0.025 m/s:
+  // b q^2 is about a fifth of the loss).
+  const Setup s;
+  const double dh = 0.3 * s.H, i = dh / s.H;
+  double flows[2]{}, drags[2]{}, n_mean = 0.0;
+  for (int law = 0; law < 2; ++law) {
+    darcy::PatchId bottom = -1;
+    auto flow = bed::column(s.L, s.H, 4, 5, dh, nullptr, &bottom);
+    DarcyCoupling<Cartesian<3>, DarcyConsistent>::Settings cs;
+    cs.law = {0.025, 0.4};
+    cs.porosity.periodic = {true, true, false};
+    cs.forchheimer = law ? 1.75 : 0.0;
+    cs.warn = [](const std::string&) {};
+    DarcyCoupling<Cartesian<3>, DarcyConsistent> fluid(flow, cs);
+    const auto& rep = fluid.exchange(s.p, 0.0);
+    CHECK(rep.flow_passes == (law ? rep.flow_passes : 1));
+    if (law) CHECK(rep.flow_passes > 2);
+    flows[law] = -flow.patch_outflow(bottom) / (s.L * s.L);
+    drags[law] = fluid.total_drag(s.p).z();
+    double nsum = 0.0;
+    for (double n : fluid.closure_porosity()) nsum += n;
+    n_mean = nsum / static_cast<double>(flow.size());
+  }
+  const double seepage = 9810.0 * i * s.L * s.L * s.H;
+  const double k = flows[0] / i;  // the bed's effective linear conductivity
+  const double b = darcy::ergun_inertial_coefficient(n_mean, 2 * bed::r);
+  const double q = 2 * i / (1 / k + std::sqrt(1 / (k * k) + 4 * b * i));
+  MESSAGE("Forchheimer bed: q " << flows[1] << " m/s (closed form " << q << ", Darcy " << flows[0] << "), drag "
+                                << drags[1] << " N vs gamma_w i V " << seepage << " N");
+  CHECK(drags[1] == doctest::Approx(seepage).epsilon(0.005).scale(0));
+  CHECK(flows[1] < 0.9 * flows[0]);
+  CHECK(flows[1] == doctest::Approx(q).epsilon(0.03).scale(0));
+}

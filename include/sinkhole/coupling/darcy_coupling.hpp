@@ -17,7 +17,8 @@
 //      [law.n_min, law.n_max] and the clamped cells counted;
 //   3. the water level drops by the defect outflow of the last interval (Eqs. 3.6/4.8; WaterLevel)
 //      and sets the level of the top head patch;
-//   4. steady Darcy solve, warm-started from the last head (DESIGN section 5);
+//   4. steady Darcy solve, warm-started from the last head (DESIGN section 5); with
+//      Settings::forchheimer > 0 the non-Darcy law of darcy/forchheimer.hpp (not the thesis's);
 //   5. cell fields for the drag: interstitial velocity q/n, head gradient, the Darcy-consistent
 //      share V_cell / sum V_p; largest pore Re (Sec. 5.3; warning at >= reynolds_limit);
 //   6. drag evaluated once on every grain: the NaN guard names a non-finite porosity, head, field
@@ -51,6 +52,7 @@
 #include <vector>
 
 #include "../darcy/flow.hpp"
+#include "../darcy/forchheimer.hpp"
 #include "../dem/particles.hpp"
 #include "buoyancy.hpp"
 #include "closures.hpp"
@@ -72,6 +74,10 @@ struct DarcyCouplingSettings {
   double reynolds_limit = 10.0;                 // Darcy valid below (Sec. 5.3)
   double reynolds_diameter = 0.0;               // m, d for L_pore; 0 = mean grain diameter
   darcy::SolverOptions solver{};
+  double forchheimer = 0.0;                     // Ergun's inertial constant c_E (1.75) of the non-Darcy law
+                                                // |i| = |q|/k + b|q|^2 (darcy/forchheimer.hpp; d = reynolds_diameter);
+                                                // 0 = Darcy's law, the thesis's Eq. 5.1
+  darcy::ForchheimerOptions forchheimer_options{};
   darcy::PatchId top_patch = -1;                // head patch that follows the water level (-1: none)
   bool track_water_level = false;               // WaterLevel on (needs top_patch >= 0)
   WaterLevelSettings water{};
@@ -103,6 +109,7 @@ struct DarcyCouplingSettings {
     porosity.validate();
     require(reynolds_limit > 0.0, "DarcyCoupling: reynolds_limit must be > 0");
     require(reynolds_diameter >= 0.0, "DarcyCoupling: reynolds_diameter must be >= 0");
+    require(forchheimer >= 0.0 && std::isfinite(forchheimer), "DarcyCoupling: forchheimer (Ergun's c_E) must be >= 0");
     if (track_water_level) {
       require(top_patch >= 0, "DarcyCoupling: track_water_level needs top_patch (the head patch of the sand surface)");
       water.validate();
@@ -125,7 +132,8 @@ struct ExchangeReport {
   std::size_t clamped_cells = 0;   // porosity clamped by the permeability law
   std::size_t overfull_cells = 0;  // cells with V_solid > V_cell (overlaps)
   std::size_t grains_outside = 0;  // grains whose centre is outside the grid
-  darcy::SolveReport solve;
+  darcy::SolveReport solve;        // the (last) linear solve
+  int flow_passes = 1;             // linear solves: 1 for Darcy's law, the Kacanov passes for Forchheimer's
   double defect_flow = 0.0;        // Q_w (m^3/s; 2D per m; Axisymmetric: full revolution): defect
                                    // patches' outflow + flow into fixed cells (a drained pipe)
   double water_level = 0.0;        // m (free surface)
@@ -266,7 +274,21 @@ public:
     if (s_.top_patch >= 0) r.head_top = flow_->boundary().patch(s_.top_patch).level;
     r.water_level = water_level();
     // 4. solve
-    r.solve = flow_->solve_steady(s_.solver);
+    const double d_re = s_.reynolds_diameter > 0.0 ? s_.reynolds_diameter : mean_diameter(p);
+    if (s_.forchheimer > 0.0) {
+      require(d_re > 0.0, "DarcyCoupling: the Forchheimer law needs a grain diameter (reynolds_diameter or grains)");
+      linear_k_ = flow_->fields().conductivity;
+      inertial_.resize(N);
+      for (std::size_t c = 0; c < N; ++c) {
+        const bool pipe = (c < s_.sealed.size() && s_.sealed[c]) || (c < s_.open.size() && s_.open[c]);
+        inertial_[c] = pipe ? 0.0 : darcy::ergun_inertial_coefficient(n_[c], d_re, s_.forchheimer);
+      }
+      const auto fr = darcy::solve_steady_forchheimer(*flow_, linear_k_, inertial_, s_.forchheimer_options, s_.solver);
+      r.solve = fr.last;
+      r.flow_passes = fr.passes;
+    } else {
+      r.solve = flow_->solve_steady(s_.solver);
+    }
     for (std::size_t c = 0; c < N; ++c)
       if (!std::isfinite(flow_->head()[c]))
         throw Error("coupling: head of cell " + std::to_string(c) + " at " + cell_text(c) + " is not finite after the solve");
@@ -274,7 +296,6 @@ public:
     // 5. fields
     flow_->cell_velocity_native(q_);
     darcy::head_gradient_native<grid_dim>(flow_->fields(), q_, grad_);
-    const double d_re = s_.reynolds_diameter > 0.0 ? s_.reynolds_diameter : mean_diameter(p);
     const auto& wat = flow_->water();
     const auto& bc = flow_->boundary();
     for (std::size_t c = 0; c < N; ++c) {
@@ -331,7 +352,7 @@ public:
     r.seconds = {sec(t0, t1), sec(t1, t2), sec(t2, t3), sec(t3, t4), sec(t4, t5)};
     // warnings
     if (up.clamped()) r.warnings.push_back(up.warning());
-    if (r.cells_above_re_limit) {
+    if (r.cells_above_re_limit && s_.forchheimer == 0.0) {  // Ergun's law holds there
       char buf[200];
       std::snprintf(buf, sizeof buf, "coupling: pore Reynolds number %.3g >= %.3g in %zu cells (largest in cell %zu) at t = %.4g s: Darcy's law is outside its range (Sec. 5.3)",
                     r.max_reynolds, s_.reynolds_limit, r.cells_above_re_limit, r.max_reynolds_cell, t);
@@ -440,7 +461,8 @@ private:
   // -gamma_w * share * grad(phi) (N/m^3), set at each exchange
   static constexpr bool per_cell_seepage = Closure::darcy_consistent && std::is_same_v<Coord, Cartesian<Dim>>;
   std::vector<VecD> seepage_;
-  std::array<std::vector<double>, grid_dim> q_, uf_, grad_;
+  std::array<std::vector<double>, grid_dim> q_, uf_, grad_, linear_k_;
+  std::vector<double> inertial_;  // Forchheimer's b per cell
   WaterLevel level_;
   std::vector<Event> events_;
   std::size_t events_seen_ = 0;

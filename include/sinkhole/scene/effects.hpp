@@ -202,6 +202,7 @@ struct DarcyFlow {
       s.solver.tolerance = c.number("darcy.tolerance");
       s.top_patch = top_;
       s.reynolds_diameter = d;
+      if (c.text("darcy.flow_law") == "forchheimer") s.forchheimer = c.number("darcy.forchheimer_constant");
       s.warn = [](const std::string& m) {  // the first few per process (the state is rebuilt at sync points)
         static int shown = 0;
         if (shown < 5) std::fprintf(stderr, "warning: %s\n", m.c_str());
