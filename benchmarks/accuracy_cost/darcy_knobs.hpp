@@ -17,6 +17,8 @@
 //                       steps, one steady solve
 //   darcy_tolerance     solver tolerance for multigrid-CG, multigrid, CG + incomplete Cholesky,
 //                       CG + Jacobi: head error; darcy_tolerance_qw: the defect flow Q_w's error
+//   darcy_forchheimer   the Forchheimer law's pass tolerance at slot-2d-14T's crown slot, and the
+//                       linear (Darcy) law's Q_w against it
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -434,9 +436,67 @@ inline std::vector<std::filesystem::path> sweep_tolerance(const KnobOptions& opt
   return {head.write(opt), qw.write(opt)};
 }
 
+// ---- knob: the Forchheimer law's pass tolerance, and the flow law itself ----
+
+/// The crown slot of slot-2d-14T (9 mm, pipe r = 25 mm, head 0.45 m on the r = 0.25 m arc, k0 =
+/// 0.074 m/s, d = 1.52 mm at n = 0.4) on the Polar grid of test_forchheimer.cpp.
+inline Flow<Polar> crown_slot_polar() {
+  const double rp = 0.025, slot = 0.009, yc = 0.025, half = 0.5 * slot / rp;
+  std::vector<double> th = darcy::refined_edges(0, pi, pi / 2 - half, pi / 2 + half, half / 4, 1.08);
+  Flow<Polar> flow(Grid<Polar>(Polar(Vec<2>(0, yc)), {darcy::graded_edges(rp, 0.25, 40, 1.06), th}), 0.074);
+  flow.boundary().add_head("surface", {0, true}, 0.45);
+  flow.boundary().add_defect("slot", {0, false}, [=](const Vec<2>& x) {
+    return std::abs(std::atan2(x[1] - yc, x[0]) - pi / 2) < half;
+  });
+  return flow;
+}
+
+inline std::filesystem::path sweep_forchheimer(const KnobOptions& opt) {
+  Table t("darcy_forchheimer",
+          {"knob: Forchheimer law, Kacanov pass tolerance, slot-2d-14T's slot",
+           "knob_value: largest relative change of a cell's secant conductivity in a pass; the law |i| = |q|/k + "
+           "b|q|^2 with Ergun's b (darcy/forchheimer.hpp)",
+           "case: slot-2d-14T's crown slot alone: 9 mm, pipe r = 25 mm, head 0.45 m on the r = 0.25 m arc, k0 = "
+           "0.074 m/s, d = 1.52 mm, n = 0.4, Polar 40 x 84 cells; warm start from the Darcy head (as an exchange)",
+           "error: |Q_w / Q_w,ref - 1|; reference: the Forchheimer law to 1e-12; work_units: linear solves (passes). "
+           "Row darcy_law: the linear law's Q_w against the same reference (the model's, not the solver's, error)"});
+  auto flow = crown_slot_polar();
+  const auto lin = flow.fields().conductivity;
+  const std::vector<double> b(flow.size(), darcy::ergun_inertial_coefficient(0.4, 1.52e-3));
+  const int trials = opt.quick ? 1 : 3;
+  flow.set_head(0.45);
+  darcy::SolveReport lr;
+  const Timing td = time_best([&] {
+    flow.fields().conductivity = lin;
+    flow.set_head(0.45);
+    lr = flow.solve_steady(tight(1e-10));
+  }, trials);
+  const auto darcy_head = flow.head();
+  const double q_darcy = flow.defect_inflow();
+  darcy::ForchheimerOptions strict;
+  strict.tolerance = 1e-12;
+  strict.max_passes = 1000;
+  darcy::solve_steady_forchheimer(flow, lin, b, strict, tight(1e-13));
+  const double q_ref = flow.defect_inflow();
+  t.row("darcy_law", 0.0, std::abs(q_darcy / q_ref - 1.0), q_ref, td, 1);
+  for (int e = 1; e <= 10; e += opt.quick ? 3 : 1) {
+    darcy::ForchheimerOptions o;
+    o.tolerance = std::pow(10.0, -e);
+    o.max_passes = 1000;
+    darcy::ForchheimerReport rep;
+    const Timing tf = time_best([&] {
+      flow.fields().conductivity = lin;
+      flow.set_head(darcy_head);
+      rep = darcy::solve_steady_forchheimer(flow, lin, b, o, tight(1e-10));
+    }, trials);
+    t.row("forchheimer", o.tolerance, std::abs(flow.defect_inflow() / q_ref - 1.0), q_ref, tf, rep.passes);
+  }
+  return t.write(opt);
+}
+
 }  // namespace darcy_knobs
 
-/// Runs every Darcy sweep; returns the CSV paths.
+/// Runs the Darcy sweeps but the Forchheimer one (its own group, darcy-forchheimer); returns the CSV paths.
 inline std::vector<std::filesystem::path> run_darcy_knobs(const KnobOptions& opt) {
   std::vector<std::filesystem::path> out{darcy_knobs::sweep_grid_radial(opt), darcy_knobs::sweep_grid_defect(opt),
                                          darcy_knobs::sweep_interval(opt)};

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   namespace ac = sinkhole::accuracy_cost;
   ac::KnobOptions opt;
   // Groups: a name selects all its knobs ("dem"), a dashed name one knob ("dem-skin").
-  const std::set<std::string> all{"analytical", "darcy", "dem", "dem-dt", "dem-stiffness", "dem-skin", "coupled",
+  const std::set<std::string> all{"analytical", "darcy", "darcy-forchheimer", "dem", "dem-dt", "dem-stiffness", "dem-skin", "coupled",
                                   "presets", "coupled-interval", "coupled-porosity", "coupled-tolerance",
                                   "coupled-grain-size", "guo", "guo-stiffness", "guo-dt", "guo-interval",
                                   "guo-porosity", "guo-tolerance", "guo-ensemble", "dimension"};
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--help" || a == "-h") {
       std::cout << "usage: accuracy_cost [--quick] [--only GROUP,...] [--out DIR] [--threads N] [--guo-window T]\n"
-                   "  groups: analytical, darcy, dem (dem-dt, dem-stiffness, dem-skin),\n"
+                   "  groups: analytical, darcy (darcy-forchheimer), dem (dem-dt, dem-stiffness, dem-skin),\n"
                    "          coupled (presets, coupled-interval, coupled-porosity, coupled-tolerance,\n"
                    "          coupled-grain-size), guo (opt-in: guo-stiffness, guo-dt, guo-interval, guo-porosity,\n"
                    "          guo-tolerance, guo-ensemble: guo-run4's stiffness, step, coupling-interval,\n"
@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   try {
     group("analytical", [&] { return ac::run_analytical_knobs(opt); });
     group("darcy", [&] { return ac::run_darcy_knobs(opt); });
+    group("darcy-forchheimer", [&] { return std::vector<std::filesystem::path>{ac::darcy_knobs::sweep_forchheimer(opt)}; });
     group("guo-stiffness", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_stiffness(opt)}; });
     group("guo-dt", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_time_step(opt)}; });
     group("guo-interval", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_interval(opt)}; });

@@ -53,6 +53,7 @@ struct Params {
   double nudge_at = 0.5;      // which grain: this fraction of the start state's grain list
   coupling::PorosityMethod porosity = coupling::PorosityMethod::exact;  // the grains -> cells map
   double tolerance = 1e-10;   // Darcy solve, relative residual
+  double forchheimer = 0.0;   // Ergun's c_E of the non-Darcy law (darcy/forchheimer.hpp); 0 = Darcy's law
 };
 
 /// The committed start state (decompressed through gzip).
@@ -118,6 +119,7 @@ public:
       cs.porosity.method = P.porosity;
       cs.solver.tolerance = P.tolerance;
       cs.law = {0.025, n0};
+      cs.forchheimer = P.forchheimer;
       cs.top_patch = top;
       cs.warn = [this](const std::string& w) { warnings_.push_back(w); };
       fluid_ = std::make_unique<Coupling>(*flow_, cs);

@@ -6,7 +6,8 @@
 // overrides them for shorter or softer runs (docs/validation.md says which were run):
 //   SINKHOLE_GUO_STIFFNESS (N/m), SINKHOLE_GUO_SAFETY (dt / sqrt(m/k)), SINKHOLE_GUO_THREADS,
 //   SINKHOLE_GUO_SECONDS, SINKHOLE_GUO_DRY_SECONDS, SINKHOLE_GUO_INTERVAL (coupling interval, s),
-//   SINKHOLE_GUO_WINDOW ("t0,t1" s), SINKHOLE_GUO_OUT (folder; default <source>/results).
+//   SINKHOLE_GUO_WINDOW ("t0,t1" s), SINKHOLE_GUO_OUT (folder; default <source>/results),
+//   SINKHOLE_GUO_FORCHHEIMER (Ergun's c_E, e.g. 1.75: the non-Darcy law; default 0 = Darcy's law).
 // Writes <out>/guo-run4{,-dry}/timeseries.csv, grains.txt (x y z tag) and summary.txt.
 #include <doctest/doctest.h>
 
@@ -37,6 +38,7 @@ Outcome run_one(bool wet, double seconds, double t0, double t1, const std::strin
   P.safety = env("SINKHOLE_GUO_SAFETY", 0.2);
   P.threads = static_cast<int>(env("SINKHOLE_GUO_THREADS", 1));
   P.interval = env("SINKHOLE_GUO_INTERVAL", 0.01);
+  P.forchheimer = env("SINKHOLE_GUO_FORCHHEIMER", 0.0);
   guo::Run run(P);
   const auto a = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count(); };
@@ -58,7 +60,7 @@ Outcome run_one(bool wet, double seconds, double t0, double t1, const std::strin
   if (auto ang = run.erosion_angle()) o.angle = *ang;
   if (wet) o.max_re = run.fluid()->max_reynolds();
   std::ofstream s(out + "/summary.txt");
-  s << "stiffness_N_m " << P.stiffness << "\ninterval_s " << P.interval << "\ndt_s " << run.time_step() << "\nsimulated_s " << seconds << "\nwindow_s " << t0
+  s << "forchheimer_c_E " << P.forchheimer << "\nstiffness_N_m " << P.stiffness << "\ninterval_s " << P.interval << "\ndt_s " << run.time_step() << "\nsimulated_s " << seconds << "\nwindow_s " << t0
     << " " << t1 << "\nsand_rate_solid_m3_s " << o.sand << "\nsand_rate_bulk_m3_s " << o.sand / (1 - guo::n0)
     << "\nwater_rate_m3_s " << o.water << "\nerosion_angle_deg " << o.angle << "\nmax_re " << o.max_re
     << "\nwall_s " << o.wall << "\ngrains " << run.system().size() << "\n";
