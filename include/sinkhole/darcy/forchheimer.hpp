@@ -11,8 +11,8 @@
 // Solved by Kacanov's fixed point: each pass sets the secant conductivity of every cell,
 //   k_s = |q| / |i| = 2 k / (1 + sqrt(1 + 4 b k^2 |i|)),
 // from the head gradient of the last pass, and solves the linear problem again. k_s falls and
-// k_s |i| rises with |i| (a monotone flux law), the condition under which the iteration
-// converges (Kacanov's method; Zeidler, Nonlinear Functional Analysis II/B, Sec. 25.14).
+// k_s |i| rises with |i| (a monotone flux law), the condition under which Kacanov's iteration
+// converges; here it gains about a factor 2 per pass (docs/accuracy-cost.md).
 // Anisotropic cells: each axis' k_a gets its own secant value for the same |i|.
 #include <algorithm>
 #include <array>
