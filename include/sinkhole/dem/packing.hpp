@@ -198,6 +198,9 @@ struct PackingSpec {
   std::size_t max_layer_relax_steps = 3000;
   double deposition_friction = 0.0;  // contact friction while a layer grows (law's mu restored after)
   double min_local_damping = 0.3;    // PFC local damping used while packing (at least)
+  double max_time_step_safety = default_time_step_safety;  // the packer steps at no more than this (or the
+                                      // system's smaller) safety x sqrt(m_min/k_max): growing grains overlap hard,
+                                      // and at 0.5 a settling guo-run4 bed shot a grain out at 53 m/s
   double max_speed_fraction = 0.25;  // speed cap while packing: the smaller of this x skin / dt
   double max_speed_froude = 2.0;     // and this x sqrt(g d_max) (a grain falling ~2 diameters)
   double kinetic_energy_tolerance = 1e-5;  // x N m_mean g d_mean
@@ -440,6 +443,8 @@ PackingReport pack_layers(System<Dim, Law>& sys, const PackingSpec<Dim>& spec, c
           "pack_layers: initial radius fraction must be in (0, 1]");
   require(spec.expansion_stages >= 1, "pack_layers: need at least one expansion stage");
   require(spec.deposition_friction >= 0.0, "pack_layers: deposition friction must be >= 0");
+  require(spec.max_time_step_safety > 0.0 && spec.max_time_step_safety <= 1.0,
+          "pack_layers: max_time_step_safety must lie in (0, 1]");
   require(spec.max_speed_fraction > 0.0 && spec.max_speed_fraction < 1.0,
           "pack_layers: speed cap fraction must be in (0, 1)");
   require(spec.max_speed_froude > 0.0, "pack_layers: the Froude speed cap must be positive");
@@ -490,9 +495,9 @@ PackingReport pack_layers(System<Dim, Law>& sys, const PackingSpec<Dim>& spec, c
       sys.walls() = kept;
     }
   };
-  // dt = min(the caller's dt, auto_time_step()) over the grains movable now
+  // dt = min(the caller's dt, auto_time_step() capped at max_time_step_safety) over the grains movable now
   auto safe_time_step = [&]() {
-    const double a = sys.auto_time_step();
+    const double a = std::min(sys.auto_time_step(), sys.auto_time_step(spec.max_time_step_safety));
     sys.set_time_step(sys.time_step() > 0.0 ? std::min(sys.time_step(), a) : a);
   };
   auto speed_cap = [&]() {

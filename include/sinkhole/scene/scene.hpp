@@ -344,15 +344,18 @@ private:
     // they left the grains no time to make room while they grew, and dense beds kept overlaps of
     // up to 4% of d -- stored forces of 1e3 N that shot grains out at 100 m/s when a defect
     // opened under them. At 1e5 N/m the same budgets cover 30x the time (overlaps ~1e-8 m).
+    // Packing and stiffening step at no more than the default safety 0.2 whatever the run's
+    // (PackingSpec::max_time_step_safety: growing grains overlap hard).
     const Law law = sys_.law();
     const double kn = law.normal.kn, ks = law.tangential.ks;
+    const double safety = std::min(cfg_.number("contact.time_step_safety"), dem::default_time_step_safety);
     auto with_stiffness = [&](double k) {
       Law l = law;
       l.normal.kn = std::min(kn, k);
       l.tangential.ks = std::min(ks, k * ks / kn);
       sys_.set_law(l);
       sys_.set_wall_law(l);
-      if (sys_.size() > 0) sys_.set_time_step(sys_.auto_time_step());
+      if (sys_.size() > 0) sys_.set_time_step(sys_.auto_time_step(safety));
     };
     with_stiffness(packing_stiffness);
     const dem::PackingReport r = dem::pack_layers(sys_, spec, gsd);
