@@ -28,9 +28,9 @@ LinearLaw<Dim> soft_law() {
 struct Column2D {
   System<2> sys;
   PackingSpec<2> spec;
-  Column2D(double w, double h, double n, std::uint64_t seed)
+  Column2D(double w, double h, double n, std::uint64_t seed, double safety = default_time_step_safety)
       : sys(soft_law<2>(), soft_law<2>(), Domain<2>::box({0, 0}, {w * d, 100 * h * d}, {true, false}),
-            [] { SystemSettings s; s.threads = 1; return s; }()) {
+            [=] { SystemSettings s; s.threads = 1; s.safety = safety; return s; }()) {
     sys.add_wall(Wall<2>::plane({0, 0}, {0, 1}));
     spec.lo = {0, 0};
     spec.hi = {w * d, h * d};
@@ -139,6 +139,15 @@ TEST_CASE("packing_2d_reaches_the_target_porosity_and_settles") {
     CHECK(max_overlap_ratio(c.sys) < 0.05);
     CHECK(r.kinetic_energy <= r.kinetic_energy_threshold);
   }
+}
+
+TEST_CASE("packing_steps_at_no_more_than_safety_0_2_when_the_run_uses_0_5") {
+  // growing grains overlap hard: a scene at safety 0.5 shot a grain out at 53 m/s while packing
+  Column2D c(8, 8, 0.2, 7, 0.5);
+  const PackingReport r = pack_layers(c.sys, c.spec, GrainSizeDistribution::uniform(0.8 * d, 1.2 * d));
+  CHECK(r.settled);
+  CHECK(c.sys.time_step() <= default_time_step_safety * c.sys.stability_limit() * (1 + 1e-12));
+  CHECK(c.sys.auto_time_step() == doctest::Approx(0.5 * c.sys.stability_limit()));  // the run's own step is kept
 }
 
 TEST_CASE("packing_is_deterministic_for_a_seed") {
