@@ -464,12 +464,10 @@ inline std::filesystem::path sweep_forchheimer(const KnobOptions& opt) {
   const auto lin = flow.fields().conductivity;
   const std::vector<double> b(flow.size(), darcy::ergun_inertial_coefficient(0.4, 1.52e-3));
   const int trials = opt.quick ? 1 : 3;
-  flow.set_head(0.45);
-  darcy::SolveReport lr;
   const Timing td = time_best([&] {
     flow.fields().conductivity = lin;
     flow.set_head(0.45);
-    lr = flow.solve_steady(tight(1e-10));
+    flow.solve_steady(tight(1e-10));
   }, trials);
   const auto darcy_head = flow.head();
   const double q_darcy = flow.defect_inflow();
