@@ -156,6 +156,10 @@ TEST_CASE("undamped_pair_energy_error_at_the_default_step") {
   MESSAGE("pair energy error: ", e_default, " at the default step, ", e_half, " at half of it");
   CHECK(e_half < 1e-3);
   CHECK(e_half < e_default);
+  // between these steps the error is not monotone: it depends on where the collision time
+  // falls between steps (docs/dem.md), e.g. larger at safety 0.15 than at 0.2
+  for (const double safety : {0.05, 0.075, 0.125, 0.15, 0.175, 0.25})
+    MESSAGE("safety ", safety, ": pair energy error ", pair_error<3>(safety * std::sqrt(m / 1e8)));
 }
 
 TEST_CASE("energy_balance_closes_with_friction_damping_and_gravity") {

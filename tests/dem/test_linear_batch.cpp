@@ -1,8 +1,8 @@
-// The batch kernel of the linear law (contact/linear_batch.hpp: System's fast path in AVX-512
-// builds) against the law's own per-contact evaluation, on random contacts: overlaps, relative
-// motions and stored springs such that some contacts stick and some slide, a few fixed grains,
-// periodic images, every damping mode and the tensile clip. Same formulas, so the same numbers to
-// round-off.
+// The batch kernel of the linear law (contact/linear_batch.hpp: System's fast path in GCC x86-64
+// and AVX-512 builds), with each input policy (staged rows, gathers), against the law's own
+// per-contact evaluation, on random contacts: overlaps, relative motions and stored springs such
+// that some contacts stick and some slide, a few fixed grains, periodic images, every damping
+// mode and the tensile clip. Same formulas, so the same numbers to round-off.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -31,7 +31,7 @@ double component(const Vec<3>& s, int a) { return s[a]; }
 
 // Largest |a - b| / scale over the random contacts, per output.
 template <int Dim>
-Worst<Dim> compare(const LinearLaw<Dim>& law, unsigned seed) {
+Worst<Dim> compare(const LinearLaw<Dim>& law, unsigned seed, bool gathered) {
   using V = Vec<Dim>;
   using S = Spin<Dim>;
   using H = typename LinearLaw<Dim>::History;
@@ -75,6 +75,7 @@ Worst<Dim> compare(const LinearLaw<Dim>& law, unsigned seed) {
     for (int a = 0; a < Dim; ++a) h.t[a] = 3e-6 * u(rng);
 
   ContactBatch<Dim> batch;
+  StagedContacts<Dim> staged;
   Worst<Dim> worst;
   const double fscale = law.normal.kn * 1e-5, tscale = fscale * r0, hscale = 1e-6;
   for (std::uint32_t first = 0; first < static_cast<std::uint32_t>(n / 2); first += ContactBatch<Dim>::capacity) {
@@ -87,12 +88,17 @@ Worst<Dim> compare(const LinearLaw<Dim>& law, unsigned seed) {
     }
     const bool sqrt_mass = law.normal.damping.mode() == ViscousDamping::Mode::restitution ||
                            law.tangential.damping.mode() == ViscousDamping::Mode::restitution;
-    if (sqrt_mass)
-      evaluate_linear_batch<true>(law, batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(),
-                                  period, half, dt);
-    else
-      evaluate_linear_batch<false>(law, batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(),
-                                   period, half, dt);
+    auto evaluate = [&](const auto& in) {
+      if (sqrt_mass) evaluate_linear_batch<true>(law, batch, in, dt);
+      else evaluate_linear_batch<false>(law, batch, in, dt);
+    };
+    if (gathered) {
+      evaluate(GatheredContacts<Dim, H>(batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(), period,
+                                        half));
+    } else {
+      staged.stage(batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(), period, half);
+      evaluate(staged);
+    }
     for (std::uint32_t c = 0; c < batch.count; ++c) {
       const std::uint32_t i = batch.i[c], j = batch.j[c], q = batch.q[c];
       V d = x[i] - x[j];
@@ -137,8 +143,9 @@ void check_all_damping_modes() {
       law.tangential.damping = ViscousDamping::restitution(0.7);
     }
     law.normal.clip_tensile = mode == 3;
-    const Worst<Dim> e = compare<Dim>(law, 17u + static_cast<unsigned>(mode));
-    INFO("Dim ", Dim, " damping mode ", mode, ": ", e.sticking, " sticking, ", e.sliding, " sliding, ", e.fixed,
+    for (const bool gathered : {false, true}) {
+    const Worst<Dim> e = compare<Dim>(law, 17u + static_cast<unsigned>(mode), gathered);
+    INFO("Dim ", Dim, " damping mode ", mode, gathered ? " gathered" : " staged", " inputs: ", e.sticking, " sticking, ", e.sliding, " sliding, ", e.fixed,
          " fixed");
     CHECK(e.sliding > 20);
     CHECK(e.sticking > 20);
@@ -146,6 +153,7 @@ void check_all_damping_modes() {
     CHECK(e.force < 1e-12);
     CHECK(e.torque < 1e-12);
     CHECK(e.history < 1e-12);
+    }
   }
 }
 

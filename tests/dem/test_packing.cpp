@@ -123,6 +123,10 @@ TEST_CASE("packing_2d_reaches_the_target_porosity_and_settles") {
   // polydisperse disks (monodisperse ones crystallise); areal porosity
   for (double n : {0.2, 0.26}) {
     Column2D c(12, 12, n, 3);
+    // the loose bed (n = 0.26) creeps: kinetic-energy bursts of 1e-9 to 1e-8 J up to 5e4 steps
+    // after release, so the first check below the threshold comes after 2e4 to 6e4 steps
+    // depending on round-off (the scalar and the batch contact loop); the budget is 2e5
+    c.spec.max_settle_steps = 200000;
     const PackingReport r = pack_layers(c.sys, c.spec, GrainSizeDistribution::uniform(0.8 * d, 1.2 * d));
     CAPTURE(n);
     CAPTURE(r.achieved_porosity);

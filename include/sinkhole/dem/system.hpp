@@ -329,9 +329,6 @@ private:
     return h;
   }
   // The minimum image of a separation (pairs are listed within half a period).
-  static SINKHOLE_DEM_INLINE double minimum_image(double s, double period, double half) {
-    return s > half ? s - period : (s < -half ? s + period : s);
-  }
   static SINKHOLE_DEM_INLINE void minimum_image(VecD& d, const VecD& period, const VecD& half) {
     for (int a = 0; a < Dim; ++a) {  // branches: selects here made the scalar pair loop 1.3x slower
       if (d[a] > half[a]) d[a] -= period[a];
@@ -698,13 +695,19 @@ private:
     const bool sqrt_mass = law_.normal.damping.mode() == ViscousDamping::Mode::restitution ||
                            law_.tangential.damping.mode() == ViscousDamping::Mode::restitution;
     ContactBatch<Dim> b;  // on the stack: one per thread
+    StagedContacts<Dim> staged;
     auto flush = [&]() {
-      if (sqrt_mass)
-        evaluate_linear_batch<true>(law_, b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist,
-                                    period, half_period, dt);
-      else
-        evaluate_linear_batch<false>(law_, b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist,
-                                     period, half_period, dt);
+      auto evaluate = [&](const auto& in) {
+        if (sqrt_mass) evaluate_linear_batch<true>(law_, b, in, dt);
+        else evaluate_linear_batch<false>(law_, b, in, dt);
+      };
+      if constexpr (gather_contact_inputs) {
+        evaluate(GatheredContacts<Dim, History>(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist,
+                                                period, half_period));
+      } else {
+        staged.stage(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist, period, half_period);
+        evaluate(staged);
+      }
       for (std::uint32_t c = 0; c < b.count; ++c) {
         const std::uint32_t i = b.i[c], j = b.j[c];
         for (int a = 0; a < Dim; ++a) {
@@ -740,7 +743,7 @@ private:
         double d2 = 0.0;
         for (int a = 0; a < Dim; ++a) {
           double d = xi[a] - x[j][a];
-          if constexpr (Periodic) d = minimum_image(d, per[a], half[a]);
+          if constexpr (Periodic) d = minimum_image_select(d, per[a], half[a]);
           d2 += d * d;
         }
         const double rs = ri + r[j];

@@ -5,12 +5,14 @@
 // tracked. The formulas are those of linear_normal.hpp and tangential_slider.hpp, in the same
 // order of operations; every `if` there is a select here (tests/dem/test_linear_batch.cpp
 // checks the two against each other on random contacts, sliding and sticking, fixed grains).
-// Needs -fno-math-errno: with errno, sqrt is a branch and the loop does not vectorize.
 //
 // A batch lists contacts (pairs whose spheres overlap) by grain indices i, j and history slot
-// q; the kernel reads positions, velocities, spins, radii and inverse masses through those
-// indices and leaves the force on i, the torques on i and j and the updated history in
-// structure-of-arrays rows, for the caller to add and store (a scatter would not vectorize).
+// q. The kernel reads each contact's inputs through an input policy -- `GatheredContacts`
+// (positions, velocities, spins, radii and inverse masses through the indices: hardware
+// gathers, AVX-512) or `StagedContacts` (the same inputs first copied into rows by scalar
+// loads: AVX2 and SSE2, whose gathers are slow or absent) -- and leaves the force on i, the
+// torques on i and j and the updated history in structure-of-arrays rows, for the caller to add
+// and store (a scatter would not vectorize).
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -18,16 +20,36 @@
 
 #include "law.hpp"
 
+// The kernel is compiled as if FP operations never trap (GCC: -fno-trapping-math for this
+// function only): IEEE results are unchanged, but a division or square root under a select may
+// then be computed in every lane, so that the loop vectorizes without AVX-512's masked
+// arithmetic (with trapping math, AVX2 builds kept the loop scalar). Not inlined: GCC refuses to
+// inline across different optimize settings, and a call per 64 contacts costs nothing.
+#if defined(__GNUC__) && !defined(__clang__)
+#define SINKHOLE_DEM_KERNEL __attribute__((noinline, optimize("no-trapping-math", "no-math-errno"))) inline
+#else
+#define SINKHOLE_DEM_KERNEL inline
+#endif
+
 namespace sinkhole::dem {
 
-/// Whether System evaluates this law with the batch kernel: the linear law, in a build for a
-/// CPU with AVX-512 (e.g. -march=native on one). Measured (docs/dem.md): 1.38x the scalar loop
-/// there; with SSE2 or AVX2 the gathers cost what the SIMD arithmetic saves (AVX2: 797 vs
-/// 789 us a step), so those builds keep the scalar loop.
+/// Whether System evaluates this law with the batch kernel: the linear law, in a GCC build for
+/// x86-64 (any level: SSE2, AVX2, AVX-512) or any build for a CPU with AVX-512. Measured
+/// (docs/dem.md): AVX-512 1.38x the scalar loop (gathered inputs); AVX2 1.6x on the peers' S1
+/// bed and SSE2 1.1x (staged inputs). Other compilers keep the scalar loop: without GCC's
+/// per-function no-trapping-math the loop would not vectorize below AVX-512.
 template <class Law>
 inline constexpr bool batchable_law =
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || (defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__))
     std::is_same_v<Law, ContactLaw<Law::dim, LinearNormal, LinearTangential<Law::dim>, NoRolling<Law::dim>>>;
+#else
+    false;
+#endif
+
+/// The kernel's input policy of this build: gathers with AVX-512, staged rows otherwise.
+inline constexpr bool gather_contact_inputs =
+#if defined(__AVX512F__)
+    true;
 #else
     false;
 #endif
@@ -56,46 +78,120 @@ struct DashpotTerms {
 };
 }  // namespace detail
 
-/// Evaluates the contacts of `batch`: x, v, w, r, inv_mass are the grains' arrays, hist the
-/// pair histories, (period, half_period) the minimum-image shift (half_period infinite along
-/// a non-periodic axis). With SqrtMass, the dashpots use sqrt(m_eff) (a restitution setting).
-template <bool SqrtMass, int Dim, class History>
-SINKHOLE_DEM_INLINE void evaluate_linear_batch(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
-                                               ContactBatch<Dim>& batch, const Vec<Dim>* __restrict x,
-                                               const Vec<Dim>* __restrict v, const Spin<Dim>* __restrict w,
-                                               const double* __restrict r, const double* __restrict inv_mass,
-                                               const History* __restrict hist, const Vec<Dim>& period,
-                                               const Vec<Dim>& half_period, double dt) {
+/// The minimum image of one separation component, as a select (pairs are listed within half a
+/// period; half is infinite along a non-periodic axis).
+SINKHOLE_DEM_INLINE double minimum_image_select(double s, double period, double half) {
+  const double below = s - period, above = s + period;
+  return s > half ? below : (s < -half ? above : s);
+}
+
+/// Input policy: the kernel's inputs per contact copied into structure-of-arrays rows -- the
+/// minimum-image separation d = x_i - x_j, r_i, r_j, 1/m_i + 1/m_j, v_i - v_j, the spin term
+/// r_i w_i + r_j w_j and the stored spring -- by `stage`, contact by contact with scalar loads
+/// (grain i's data is reused along its row; kept out of the vectorizer, which would gather).
+template <int Dim>
+struct StagedContacts {
+  static constexpr std::uint32_t capacity = ContactBatch<Dim>::capacity;
+  static constexpr int spin_dim = ContactBatch<Dim>::spin_dim;
+  alignas(64) double d_[Dim][capacity];
+  alignas(64) double dv_[Dim][capacity];
+  alignas(64) double spin_[spin_dim][capacity];
+  alignas(64) double hist_[Dim][capacity];
+  alignas(64) double ri_[capacity], rj_[capacity], imsum_[capacity];
+
+  double d(int a, std::uint32_t c) const { return d_[a][c]; }
+  double dv(int a, std::uint32_t c) const { return dv_[a][c]; }
+  double spin(int a, std::uint32_t c) const { return spin_[a][c]; }
+  double hist(int a, std::uint32_t c) const { return hist_[a][c]; }
+  double ri(std::uint32_t c) const { return ri_[c]; }
+  double rj(std::uint32_t c) const { return rj_[c]; }
+  double imsum(std::uint32_t c) const { return imsum_[c]; }
+
+  template <class History>
+#if defined(__GNUC__) && !defined(__clang__)
+  __attribute__((optimize("no-tree-vectorize")))
+#endif
+  void stage(const ContactBatch<Dim>& batch, const Vec<Dim>* __restrict x, const Vec<Dim>* __restrict v,
+             const Spin<Dim>* __restrict w, const double* __restrict r, const double* __restrict inv_mass,
+             const History* __restrict hist, const Vec<Dim>& period, const Vec<Dim>& half_period) {
+    for (std::uint32_t c = 0; c < batch.count; ++c) {
+      const std::uint32_t i = batch.i[c], j = batch.j[c], q = batch.q[c];
+      const double ri = r[i], rj = r[j];
+      for (int a = 0; a < Dim; ++a) {
+        d_[a][c] = minimum_image_select(x[i][a] - x[j][a], period[a], half_period[a]);
+        dv_[a][c] = v[i][a] - v[j][a];
+        hist_[a][c] = hist[q].t[a];
+      }
+      if constexpr (Dim == 3) {
+        for (int a = 0; a < 3; ++a) spin_[a][c] = ri * w[i][a] + rj * w[j][a];
+      } else {
+        spin_[0][c] = ri * w[i] + rj * w[j];
+      }
+      ri_[c] = ri;
+      rj_[c] = rj;
+      imsum_[c] = inv_mass[i] + inv_mass[j];
+    }
+  }
+};
+
+/// Input policy: the same inputs read through the batch's indices inside the kernel (the SIMD
+/// loop gathers them: AVX-512).
+template <int Dim, class History>
+struct GatheredContacts {
+  static constexpr int S = ContactBatch<Dim>::spin_dim;
+  const ContactBatch<Dim>& batch;
+  const double* __restrict X;
+  const double* __restrict V;
+  const double* __restrict W;
+  const double* __restrict H;
+  const double* __restrict R;
+  const double* __restrict IM;
+  double per[Dim], half[Dim];
+
+  GatheredContacts(const ContactBatch<Dim>& b, const Vec<Dim>* x, const Vec<Dim>* v, const Spin<Dim>* w,
+                   const double* r, const double* inv_mass, const History* hist, const Vec<Dim>& period,
+                   const Vec<Dim>& half_period)
+      : batch(b), X(x->data()), V(v->data()), W(reinterpret_cast<const double*>(w)), H(hist->t.data()), R(r),
+        IM(inv_mass) {
+    // raw arrays: Vec<Dim> and the history are Dim packed doubles, a 3D spin 3
+    static_assert(sizeof(Vec<Dim>) == Dim * sizeof(double) && sizeof(Spin<Dim>) == S * sizeof(double) &&
+                  sizeof(History) == Dim * sizeof(double));
+    for (int a = 0; a < Dim; ++a) {
+      per[a] = period[a];
+      half[a] = half_period[a];
+    }
+  }
+  std::size_t i(std::uint32_t c) const { return batch.i[c]; }
+  std::size_t j(std::uint32_t c) const { return batch.j[c]; }
+  double d(int a, std::uint32_t c) const {
+    return minimum_image_select(X[Dim * i(c) + a] - X[Dim * j(c) + a], per[a], half[a]);
+  }
+  double dv(int a, std::uint32_t c) const { return V[Dim * i(c) + a] - V[Dim * j(c) + a]; }
+  double spin(int a, std::uint32_t c) const { return ri(c) * W[S * i(c) + a] + rj(c) * W[S * j(c) + a]; }
+  double hist(int a, std::uint32_t c) const { return H[Dim * batch.q[c] + a]; }
+  double ri(std::uint32_t c) const { return R[i(c)]; }
+  double rj(std::uint32_t c) const { return R[j(c)]; }
+  double imsum(std::uint32_t c) const { return IM[i(c)] + IM[j(c)]; }
+};
+
+/// Evaluates the contacts of `batch`, whose inputs `in` provides (StagedContacts or
+/// GatheredContacts), into its force, torque and history rows. With SqrtMass, the dashpots use
+/// sqrt(m_eff) (a restitution setting).
+template <bool SqrtMass, int Dim, class Inputs>
+SINKHOLE_DEM_KERNEL void evaluate_linear_batch(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
+                                               ContactBatch<Dim>& batch, const Inputs& in, double dt) {
   const double kn = law.normal.kn, ks = law.tangential.ks, mu = law.tangential.mu;
   const detail::DashpotTerms cn(law.normal.damping, kn), ct(law.tangential.damping, ks);
   const bool clip = law.normal.clip_tensile;
   const std::uint32_t n = batch.count;
-  double per[Dim], half[Dim];
-  for (int a = 0; a < Dim; ++a) {
-    per[a] = period[a];
-    half[a] = half_period[a];
-  }
-  // raw arrays (Vec<Dim> and the history are Dim packed doubles; a 3D spin is 3)
-  constexpr int S = ContactBatch<Dim>::spin_dim;
-  static_assert(sizeof(Vec<Dim>) == Dim * sizeof(double) && sizeof(Spin<Dim>) == S * sizeof(double) &&
-                sizeof(History) == Dim * sizeof(double));
-  const double* __restrict X = x->data();
-  const double* __restrict V = v->data();
-  const double* __restrict W = reinterpret_cast<const double*>(w);
-  const double* __restrict H = hist->t.data();
   SINKHOLE_DEM_OMP_SIMD
   for (std::uint32_t c = 0; c < n; ++c) {
-    const std::size_t i = batch.i[c], j = batch.j[c], q = batch.q[c];
     double d[Dim];
-    for (int a = 0; a < Dim; ++a) {
-      const double s = X[Dim * i + a] - X[Dim * j + a];  // minimum image, as pair_rows
-      const double below = s - per[a], above = s + per[a];
-      d[a] = s > half[a] ? below : (s < -half[a] ? above : s);
-    }
+    for (int a = 0; a < Dim; ++a) d[a] = in.d(a, c);
     double d2 = 0.0;
     for (int a = 0; a < Dim; ++a) d2 += d[a] * d[a];
-    const double ri = r[i], rj = r[j];
-    const double imsum = inv_mass[i] + inv_mass[j];
+    const double ri = in.ri(c), rj = in.rj(c);
+    const double imsum = in.imsum(c);
     const bool moving = imsum != 0.0;  // two fixed grains exert nothing
     const double dist = std::sqrt(d2);
     const double inv_dist = 1.0 / (dist > 0.0 ? dist : 1.0);
@@ -109,15 +205,14 @@ SINKHOLE_DEM_INLINE void evaluate_linear_batch(const ContactLaw<Dim, LinearNorma
     // relative velocity at the contact point: (v_i - v_j) - (r_i w_i + r_j w_j) x n
     double vrel[Dim];
     if constexpr (Dim == 3) {
-      const double sx = ri * W[S * i + 0] + rj * W[S * j + 0], sy = ri * W[S * i + 1] + rj * W[S * j + 1],
-                   sz = ri * W[S * i + 2] + rj * W[S * j + 2];
-      vrel[0] = (V[Dim * i + 0] - V[Dim * j + 0]) - (sy * nv[2] - sz * nv[1]);
-      vrel[1] = (V[Dim * i + 1] - V[Dim * j + 1]) - (sz * nv[0] - sx * nv[2]);
-      vrel[2] = (V[Dim * i + 2] - V[Dim * j + 2]) - (sx * nv[1] - sy * nv[0]);
+      const double sx = in.spin(0, c), sy = in.spin(1, c), sz = in.spin(2, c);
+      vrel[0] = in.dv(0, c) - (sy * nv[2] - sz * nv[1]);
+      vrel[1] = in.dv(1, c) - (sz * nv[0] - sx * nv[2]);
+      vrel[2] = in.dv(2, c) - (sx * nv[1] - sy * nv[0]);
     } else {
-      const double s = ri * W[i] + rj * W[j];
-      vrel[0] = (V[Dim * i + 0] - V[Dim * j + 0]) - (-s * nv[1]);
-      vrel[1] = (V[Dim * i + 1] - V[Dim * j + 1]) - (s * nv[0]);
+      const double s = in.spin(0, c);
+      vrel[0] = in.dv(0, c) - (-s * nv[1]);
+      vrel[1] = in.dv(1, c) - (s * nv[0]);
     }
     double vn = 0.0;
     for (int a = 0; a < Dim; ++a) vn += vrel[a] * nv[a];
@@ -133,7 +228,7 @@ SINKHOLE_DEM_INLINE void evaluate_linear_batch(const ContactLaw<Dim, LinearNorma
     // (tangential_slider.hpp)
     const double cdt = ct.a * m_eff + ct.b * sqm;
     double xi[Dim];
-    for (int a = 0; a < Dim; ++a) xi[a] = H[Dim * q + a];
+    for (int a = 0; a < Dim; ++a) xi[a] = in.hist(a, c);
     double old2 = 0.0, xn = 0.0;
     for (int a = 0; a < Dim; ++a) {
       old2 += xi[a] * xi[a];
@@ -160,7 +255,7 @@ SINKHOLE_DEM_INLINE void evaluate_linear_batch(const ContactLaw<Dim, LinearNorma
       ft[a] = slide ? limited : ft[a];
       const double slipped = -(ft[a] + cdt * vt[a]) / ks;
       xi[a] = slide ? slipped : xi[a];
-      batch.history[a][c] = moving ? xi[a] : H[Dim * q + a];
+      batch.history[a][c] = moving ? xi[a] : in.hist(a, c);
       const double fa = fn * nv[a] + ft[a];
       batch.force[a][c] = moving ? fa : 0.0;
     }
