@@ -732,9 +732,13 @@ private:
       per[a] = period[a];
       half[a] = half_period[a];
     }
+    // the batch's count and grain i's position in locals: as struct members they went through
+    // memory on every pair (the stores into b's rows may alias them), a store-to-load chain
+    std::uint32_t count = 0;
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t kb = off[i], ke = off[i + 1];
-      const VecD xi = x[i];
+      double xi[Dim];
+      for (int a = 0; a < Dim; ++a) xi[a] = x[i][a];
       const double ri = r[i];
       for (std::uint32_t q = kb; q < ke; ++q) {
         const std::uint32_t j = nb[q];
@@ -749,13 +753,18 @@ private:
         const double rs = ri + r[j];
         const bool touching = d2 < rs * rs;
         hist[q].keep_if(touching);
-        b.i[b.count] = static_cast<std::uint32_t>(i);
-        b.j[b.count] = j;
-        b.q[b.count] = q;
-        b.count += touching ? 1u : 0u;
-        if (b.count == ContactBatch<Dim>::capacity) flush();
+        b.i[count] = static_cast<std::uint32_t>(i);
+        b.j[count] = j;
+        b.q[count] = q;
+        count += touching ? 1u : 0u;
+        if (count == ContactBatch<Dim>::capacity) {
+          b.count = count;
+          flush();
+          count = 0;
+        }
       }
     }
+    b.count = count;
     flush();
   }
 

@@ -25,9 +25,13 @@
 // then be computed in every lane, so that the loop vectorizes without AVX-512's masked
 // arithmetic (with trapping math, AVX2 builds kept the loop scalar). Not inlined: GCC refuses to
 // inline across different optimize settings, and a call per 64 contacts costs nothing.
+// The input policies' accessors carry the same setting (SINKHOLE_DEM_NOTRAP): GCC inlines only
+// between functions of equal optimize settings.
 #if defined(__GNUC__) && !defined(__clang__)
-#define SINKHOLE_DEM_KERNEL __attribute__((noinline, optimize("no-trapping-math", "no-math-errno"))) inline
+#define SINKHOLE_DEM_NOTRAP __attribute__((optimize("no-trapping-math", "no-math-errno")))
+#define SINKHOLE_DEM_KERNEL __attribute__((noinline)) SINKHOLE_DEM_NOTRAP inline
 #else
+#define SINKHOLE_DEM_NOTRAP
 #define SINKHOLE_DEM_KERNEL inline
 #endif
 
@@ -71,7 +75,7 @@ namespace detail {
 // 2 zeta sqrt(k); none: 0), so that the kernel has no switch on the damping mode.
 struct DashpotTerms {
   double a = 0.0, b = 0.0;
-  DashpotTerms(const ViscousDamping& d, double k) {
+  SINKHOLE_DEM_NOTRAP DashpotTerms(const ViscousDamping& d, double k) {
     if (d.mode() == ViscousDamping::Mode::rate) a = d.value();
     else if (d.mode() == ViscousDamping::Mode::restitution) b = 2.0 * d.zeta() * std::sqrt(k);
   }
@@ -99,13 +103,13 @@ struct StagedContacts {
   alignas(64) double hist_[Dim][capacity];
   alignas(64) double ri_[capacity], rj_[capacity], imsum_[capacity];
 
-  double d(int a, std::uint32_t c) const { return d_[a][c]; }
-  double dv(int a, std::uint32_t c) const { return dv_[a][c]; }
-  double spin(int a, std::uint32_t c) const { return spin_[a][c]; }
-  double hist(int a, std::uint32_t c) const { return hist_[a][c]; }
-  double ri(std::uint32_t c) const { return ri_[c]; }
-  double rj(std::uint32_t c) const { return rj_[c]; }
-  double imsum(std::uint32_t c) const { return imsum_[c]; }
+  SINKHOLE_DEM_NOTRAP double d(int a, std::uint32_t c) const { return d_[a][c]; }
+  SINKHOLE_DEM_NOTRAP double dv(int a, std::uint32_t c) const { return dv_[a][c]; }
+  SINKHOLE_DEM_NOTRAP double spin(int a, std::uint32_t c) const { return spin_[a][c]; }
+  SINKHOLE_DEM_NOTRAP double hist(int a, std::uint32_t c) const { return hist_[a][c]; }
+  SINKHOLE_DEM_NOTRAP double ri(std::uint32_t c) const { return ri_[c]; }
+  SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return rj_[c]; }
+  SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return imsum_[c]; }
 
   template <class History>
 #if defined(__GNUC__) && !defined(__clang__)
@@ -161,17 +165,17 @@ struct GatheredContacts {
       half[a] = half_period[a];
     }
   }
-  std::size_t i(std::uint32_t c) const { return batch.i[c]; }
-  std::size_t j(std::uint32_t c) const { return batch.j[c]; }
-  double d(int a, std::uint32_t c) const {
+  SINKHOLE_DEM_NOTRAP std::size_t i(std::uint32_t c) const { return batch.i[c]; }
+  SINKHOLE_DEM_NOTRAP std::size_t j(std::uint32_t c) const { return batch.j[c]; }
+  SINKHOLE_DEM_NOTRAP double d(int a, std::uint32_t c) const {
     return minimum_image_select(X[Dim * i(c) + a] - X[Dim * j(c) + a], per[a], half[a]);
   }
-  double dv(int a, std::uint32_t c) const { return V[Dim * i(c) + a] - V[Dim * j(c) + a]; }
-  double spin(int a, std::uint32_t c) const { return ri(c) * W[S * i(c) + a] + rj(c) * W[S * j(c) + a]; }
-  double hist(int a, std::uint32_t c) const { return H[Dim * batch.q[c] + a]; }
-  double ri(std::uint32_t c) const { return R[i(c)]; }
-  double rj(std::uint32_t c) const { return R[j(c)]; }
-  double imsum(std::uint32_t c) const { return IM[i(c)] + IM[j(c)]; }
+  SINKHOLE_DEM_NOTRAP double dv(int a, std::uint32_t c) const { return V[Dim * i(c) + a] - V[Dim * j(c) + a]; }
+  SINKHOLE_DEM_NOTRAP double spin(int a, std::uint32_t c) const { return ri(c) * W[S * i(c) + a] + rj(c) * W[S * j(c) + a]; }
+  SINKHOLE_DEM_NOTRAP double hist(int a, std::uint32_t c) const { return H[Dim * batch.q[c] + a]; }
+  SINKHOLE_DEM_NOTRAP double ri(std::uint32_t c) const { return R[i(c)]; }
+  SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return R[j(c)]; }
+  SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return IM[i(c)] + IM[j(c)]; }
 };
 
 /// Evaluates the contacts of `batch`, whose inputs `in` provides (StagedContacts or
