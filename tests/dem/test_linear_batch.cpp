@@ -144,15 +144,15 @@ void check_all_damping_modes() {
     }
     law.normal.clip_tensile = mode == 3;
     for (const bool gathered : {false, true}) {
-    const Worst<Dim> e = compare<Dim>(law, 17u + static_cast<unsigned>(mode), gathered);
-    INFO("Dim ", Dim, " damping mode ", mode, gathered ? " gathered" : " staged", " inputs: ", e.sticking, " sticking, ", e.sliding, " sliding, ", e.fixed,
-         " fixed");
-    CHECK(e.sliding > 20);
-    CHECK(e.sticking > 20);
-    CHECK(e.fixed > 0);
-    CHECK(e.force < 1e-12);
-    CHECK(e.torque < 1e-12);
-    CHECK(e.history < 1e-12);
+      const Worst<Dim> e = compare<Dim>(law, 17u + static_cast<unsigned>(mode), gathered);
+      INFO("Dim ", Dim, " damping mode ", mode, gathered ? ", gathered" : ", staged", " inputs: ", e.sticking,
+           " sticking, ", e.sliding, " sliding, ", e.fixed, " fixed");
+      CHECK(e.sliding > 20);
+      CHECK(e.sticking > 20);
+      CHECK(e.fixed > 0);
+      CHECK(e.force < 1e-12);
+      CHECK(e.torque < 1e-12);
+      CHECK(e.history < 1e-12);
     }
   }
 }

@@ -23,10 +23,9 @@
 // The kernel is compiled as if FP operations never trap (GCC: -fno-trapping-math for this
 // function only): IEEE results are unchanged, but a division or square root under a select may
 // then be computed in every lane, so that the loop vectorizes without AVX-512's masked
-// arithmetic (with trapping math, AVX2 builds kept the loop scalar). Not inlined: GCC refuses to
-// inline across different optimize settings, and a call per 64 contacts costs nothing.
-// The input policies' accessors carry the same setting (SINKHOLE_DEM_NOTRAP): GCC inlines only
-// between functions of equal optimize settings.
+// arithmetic (with trapping math, SSE2 and AVX2 builds kept the loop scalar). GCC inlines only
+// between functions of equal optimize settings: the input policies' accessors carry the same
+// setting (SINKHOLE_DEM_NOTRAP), and the kernel itself is not inlined (a call per 64 contacts).
 #if defined(__GNUC__) && !defined(__clang__)
 #define SINKHOLE_DEM_NOTRAP __attribute__((optimize("no-trapping-math", "no-math-errno")))
 #define SINKHOLE_DEM_KERNEL __attribute__((noinline)) SINKHOLE_DEM_NOTRAP inline
@@ -39,9 +38,10 @@ namespace sinkhole::dem {
 
 /// Whether System evaluates this law with the batch kernel: the linear law, in a GCC build for
 /// x86-64 (any level: SSE2, AVX2, AVX-512) or any build for a CPU with AVX-512. Measured
-/// (docs/dem.md): AVX-512 1.38x the scalar loop (gathered inputs); AVX2 1.6x on the peers' S1
-/// bed and SSE2 1.1x (staged inputs). Other compilers keep the scalar loop: without GCC's
-/// per-function no-trapping-math the loop would not vectorize below AVX-512.
+/// (docs/dem.md): AVX-512 1.38x the scalar loop (gathered inputs); on the peers' random S1 bed
+/// AVX2 1.27x and SSE2 1.23x (staged inputs), though the regular lattice of BM_Step is 1.25x
+/// slower in SSE2 builds. Other compilers keep the scalar loop: without GCC's per-function
+/// no-trapping-math the loop would not vectorize below AVX-512.
 template <class Law>
 inline constexpr bool batchable_law =
 #if defined(__AVX512F__) || (defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__))
