@@ -705,7 +705,7 @@ private:
         evaluate(GatheredContacts<Dim, History>(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist,
                                                 period, half_period));
       } else {
-        staged.stage(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist, period, half_period);
+        staged.template stage<true>(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist, period, half_period);
         evaluate(staged);
       }
       for (std::uint32_t c = 0; c < b.count; ++c) {
@@ -749,6 +749,7 @@ private:
           double d = xi[a] - x[j][a];
           if constexpr (Periodic) d = minimum_image_select(d, per[a], half[a]);
           d2 += d * d;
+          if constexpr (!gather_contact_inputs) staged.put_separation(a, count, d);  // kept if touching
         }
         const double rs = ri + r[j];
         const bool touching = d2 < rs * rs;

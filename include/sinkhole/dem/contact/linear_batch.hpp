@@ -93,6 +93,8 @@ SINKHOLE_DEM_INLINE double minimum_image_select(double s, double period, double 
 /// minimum-image separation d = x_i - x_j, r_i, r_j, 1/m_i + 1/m_j, v_i - v_j, the spin term
 /// r_i w_i + r_j w_j and the stored spring -- by `stage`, contact by contact with scalar loads
 /// (grain i's data is reused along its row; kept out of the vectorizer, which would gather).
+/// A caller that computes the separations anyway (System's sort of the neighbour list) writes
+/// them with `put_separation` and stages the rest with `stage<true>`.
 template <int Dim>
 struct StagedContacts {
   static constexpr std::uint32_t capacity = ContactBatch<Dim>::capacity;
@@ -111,7 +113,9 @@ struct StagedContacts {
   SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return rj_[c]; }
   SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return imsum_[c]; }
 
-  template <class History>
+  SINKHOLE_DEM_INLINE void put_separation(int a, std::uint32_t c, double d) { d_[a][c] = d; }
+
+  template <bool SeparationPut = false, class History>
 #if defined(__GNUC__) && !defined(__clang__)
   __attribute__((optimize("no-tree-vectorize")))
 #endif
@@ -122,7 +126,7 @@ struct StagedContacts {
       const std::uint32_t i = batch.i[c], j = batch.j[c], q = batch.q[c];
       const double ri = r[i], rj = r[j];
       for (int a = 0; a < Dim; ++a) {
-        d_[a][c] = minimum_image_select(x[i][a] - x[j][a], period[a], half_period[a]);
+        if constexpr (!SeparationPut) d_[a][c] = minimum_image_select(x[i][a] - x[j][a], period[a], half_period[a]);
         dv_[a][c] = v[i][a] - v[j][a];
         hist_[a][c] = hist[q].t[a];
       }
