@@ -336,6 +336,11 @@ private:
     }
   }
   static double sign_of(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
+  // PFC's local damping on n force (or torque) components: x += -alpha |x| sign(y).
+  static void damp_components(double* __restrict x, const double* __restrict y, std::size_t n, double alpha) {
+    for (std::size_t k = 0; k < n; ++k) x[k] += -alpha * std::abs(x[k]) * sign_of(y[k]);
+  }
+  static constexpr std::size_t finish_chunk = 256;  // grains per pass of finish's effects and damping
 
   void check_dt() {
     const double m = min_movable_mass();
@@ -835,7 +840,29 @@ private:
       const std::size_t lo = static_cast<std::size_t>(b) * bs;
       const std::size_t hi = std::min(n, lo + bs);
       double diss = 0.0, work = 0.0, visc = 0.0, slip = 0.0;
-      for (std::size_t i = lo; i < hi; ++i) {
+      for (std::size_t c0 = lo; c0 < hi; c0 += finish_chunk) {
+      const std::size_t c1 = std::min(hi, c0 + finish_chunk);
+      // Without energy sums, the effects and the local damping go first, chunk by chunk (cache-
+      // resident), the damping as a flat loop over the components, which vectorizes (the per-grain
+      // form did not: 10 ns a grain). Same operations in the same order: same bits.
+      if (!track) {
+        if constexpr (sizeof...(Effects) > 0)
+          for (std::size_t i = c0; i < c1; ++i) {
+            VecD fe = VecD::Zero();
+            SpinD te = zero_spin<Dim>();
+            (add_force_one(effects, i, fe, te), ...);
+            p_.force[i] += fe;
+            p_.torque[i] += te;
+          }
+        if (alpha > 0.0) {
+          constexpr std::size_t S = Dim == 3 ? 3 : 1;
+          static_assert(sizeof(VecD) == Dim * sizeof(double) && sizeof(SpinD) == S * sizeof(double));
+          damp_components(p_.force[c0].data(), p_.velocity[c0].data(), Dim * (c1 - c0), alpha);
+          damp_components(reinterpret_cast<double*>(&p_.torque[c0]), reinterpret_cast<const double*>(&p_.spin[c0]),
+                          S * (c1 - c0), alpha);
+        }
+      }
+      for (std::size_t i = c0; i < c1; ++i) {
         VecD& f = p_.force[i];
         SpinD& t = p_.torque[i];
         VecD& v = p_.velocity[i];
@@ -848,13 +875,15 @@ private:
         VecD fe = VecD::Zero();
         SpinD te = zero_spin<Dim>();
         if constexpr (sizeof...(Effects) > 0) {
-          (add_force_one(effects, i, fe, te), ...);
-          f += fe;
-          t += te;
+          if (track) {
+            (add_force_one(effects, i, fe, te), ...);
+            f += fe;
+            t += te;
+          }
         }
         VecD floc = VecD::Zero();
         SpinD tloc = zero_spin<Dim>();
-        if (alpha > 0.0) {  // branch-free signs: the velocities of a settled bed are noise
+        if (track && alpha > 0.0) {  // branch-free signs: the velocities of a settled bed are noise
           for (int a = 0; a < Dim; ++a) floc[a] = -alpha * std::abs(f[a]) * sign_of(v[a]);
           if constexpr (Dim == 2) {
             tloc = -alpha * std::abs(t) * sign_of(w);
@@ -881,6 +910,7 @@ private:
           md2 = std::max(md2, (p_.position[i] - nl_.reference_position[i]).squaredNorm());
           if (!(dx.squaredNorm() <= skin2 && finite_probe(p_.position[i]) == 0.0)) bad = std::min(bad, i);
         }
+      }
       }
       if (track) {
         double* acc = &block_acc_[4 * static_cast<std::size_t>(b)];
