@@ -841,76 +841,76 @@ private:
       const std::size_t hi = std::min(n, lo + bs);
       double diss = 0.0, work = 0.0, visc = 0.0, slip = 0.0;
       for (std::size_t c0 = lo; c0 < hi; c0 += finish_chunk) {
-      const std::size_t c1 = std::min(hi, c0 + finish_chunk);
-      // Without energy sums, the effects and the local damping go first, chunk by chunk (cache-
-      // resident), the damping as a flat loop over the components, which vectorizes (the per-grain
-      // form did not: 10 ns a grain). Same operations in the same order: same bits.
-      if (!track) {
-        if constexpr (sizeof...(Effects) > 0)
-          for (std::size_t i = c0; i < c1; ++i) {
-            VecD fe = VecD::Zero();
-            SpinD te = zero_spin<Dim>();
-            (add_force_one(effects, i, fe, te), ...);
-            p_.force[i] += fe;
-            p_.torque[i] += te;
+        const std::size_t c1 = std::min(hi, c0 + finish_chunk);
+        // Without energy sums, the effects and the local damping go first, chunk by chunk
+        // (cache-resident), the damping as a flat loop over the components, which vectorizes
+        // (the per-grain form did not: 10 ns a grain). The same operations in the same order.
+        if (!track) {
+          if constexpr (sizeof...(Effects) > 0)
+            for (std::size_t i = c0; i < c1; ++i) {
+              VecD fe = VecD::Zero();
+              SpinD te = zero_spin<Dim>();
+              (add_force_one(effects, i, fe, te), ...);
+              p_.force[i] += fe;
+              p_.torque[i] += te;
+            }
+          if (alpha > 0.0) {
+            constexpr std::size_t S = Dim == 3 ? 3 : 1;
+            static_assert(sizeof(VecD) == Dim * sizeof(double) && sizeof(SpinD) == S * sizeof(double));
+            damp_components(p_.force[c0].data(), p_.velocity[c0].data(), Dim * (c1 - c0), alpha);
+            damp_components(reinterpret_cast<double*>(&p_.torque[c0]), reinterpret_cast<const double*>(&p_.spin[c0]),
+                            S * (c1 - c0), alpha);
           }
-        if (alpha > 0.0) {
-          constexpr std::size_t S = Dim == 3 ? 3 : 1;
-          static_assert(sizeof(VecD) == Dim * sizeof(double) && sizeof(SpinD) == S * sizeof(double));
-          damp_components(p_.force[c0].data(), p_.velocity[c0].data(), Dim * (c1 - c0), alpha);
-          damp_components(reinterpret_cast<double*>(&p_.torque[c0]), reinterpret_cast<const double*>(&p_.spin[c0]),
-                          S * (c1 - c0), alpha);
         }
-      }
-      for (std::size_t i = c0; i < c1; ++i) {
-        VecD& f = p_.force[i];
-        SpinD& t = p_.torque[i];
-        VecD& v = p_.velocity[i];
-        SpinD& w = p_.spin[i];
-        // Energy bookkeeping: in velocity Verlet the work of a force F_n over the steps is
-        // exactly sum F_n . v_n dt with the synchronised velocity v_n (the mean of the half-step
-        // velocities around it), so the effects' work, the local damping and the contact
-        // dashpots (summed per grain in dash_f_: the pair sum of F_d . v_rel) are booked with
-        // v after the kick.
-        VecD fe = VecD::Zero();
-        SpinD te = zero_spin<Dim>();
-        if constexpr (sizeof...(Effects) > 0) {
+        for (std::size_t i = c0; i < c1; ++i) {
+          VecD& f = p_.force[i];
+          SpinD& t = p_.torque[i];
+          VecD& v = p_.velocity[i];
+          SpinD& w = p_.spin[i];
+          // Energy bookkeeping: in velocity Verlet the work of a force F_n over the steps is
+          // exactly sum F_n . v_n dt with the synchronised velocity v_n (the mean of the half-step
+          // velocities around it), so the effects' work, the local damping and the contact
+          // dashpots (summed per grain in dash_f_: the pair sum of F_d . v_rel) are booked with
+          // v after the kick.
+          VecD fe = VecD::Zero();
+          SpinD te = zero_spin<Dim>();
+          if constexpr (sizeof...(Effects) > 0) {
+            if (track) {
+              (add_force_one(effects, i, fe, te), ...);
+              f += fe;
+              t += te;
+            }
+          }
+          VecD floc = VecD::Zero();
+          SpinD tloc = zero_spin<Dim>();
+          if (track && alpha > 0.0) {  // branch-free signs: the velocities of a settled bed are noise
+            for (int a = 0; a < Dim; ++a) floc[a] = -alpha * std::abs(f[a]) * sign_of(v[a]);
+            if constexpr (Dim == 2) {
+              tloc = -alpha * std::abs(t) * sign_of(w);
+            } else {
+              for (int a = 0; a < 3; ++a) tloc[a] = -alpha * std::abs(t[a]) * sign_of(w[a]);
+            }
+            f += floc;
+            t += tloc;
+          }
+          if (!(finite_probe(f) + finite_probe(t) == 0.0)) bad = std::min(bad, i);
+          if constexpr (Kick) {
+            v += (kick * p_.inv_mass[i]) * f;
+            w += (kick * p_.inv_inertia[i]) * t;
+          }
           if (track) {
-            (add_force_one(effects, i, fe, te), ...);
-            f += fe;
-            t += te;
+            work += (fe.dot(v) + spin_dot(te, w)) * dt;
+            diss -= (floc.dot(v) + spin_dot(tloc, w)) * dt;
+            visc -= (dash_f_[i].dot(v) + spin_dot(dash_t_[i], w)) * dt;  // contact dashpots
+            slip -= (slip_f_[i].dot(v) + spin_dot(slip_t_[i], w)) * dt;
+          }
+          if constexpr (Drift) {
+            const VecD dx = dt * v;
+            p_.position[i] += dx;
+            md2 = std::max(md2, (p_.position[i] - nl_.reference_position[i]).squaredNorm());
+            if (!(dx.squaredNorm() <= skin2 && finite_probe(p_.position[i]) == 0.0)) bad = std::min(bad, i);
           }
         }
-        VecD floc = VecD::Zero();
-        SpinD tloc = zero_spin<Dim>();
-        if (track && alpha > 0.0) {  // branch-free signs: the velocities of a settled bed are noise
-          for (int a = 0; a < Dim; ++a) floc[a] = -alpha * std::abs(f[a]) * sign_of(v[a]);
-          if constexpr (Dim == 2) {
-            tloc = -alpha * std::abs(t) * sign_of(w);
-          } else {
-            for (int a = 0; a < 3; ++a) tloc[a] = -alpha * std::abs(t[a]) * sign_of(w[a]);
-          }
-          f += floc;
-          t += tloc;
-        }
-        if (!(finite_probe(f) + finite_probe(t) == 0.0)) bad = std::min(bad, i);
-        if constexpr (Kick) {
-          v += (kick * p_.inv_mass[i]) * f;
-          w += (kick * p_.inv_inertia[i]) * t;
-        }
-        if (track) {
-          work += (fe.dot(v) + spin_dot(te, w)) * dt;
-          diss -= (floc.dot(v) + spin_dot(tloc, w)) * dt;
-          visc -= (dash_f_[i].dot(v) + spin_dot(dash_t_[i], w)) * dt;  // contact dashpots
-          slip -= (slip_f_[i].dot(v) + spin_dot(slip_t_[i], w)) * dt;
-        }
-        if constexpr (Drift) {
-          const VecD dx = dt * v;
-          p_.position[i] += dx;
-          md2 = std::max(md2, (p_.position[i] - nl_.reference_position[i]).squaredNorm());
-          if (!(dx.squaredNorm() <= skin2 && finite_probe(p_.position[i]) == 0.0)) bad = std::min(bad, i);
-        }
-      }
       }
       if (track) {
         double* acc = &block_acc_[4 * static_cast<std::size_t>(b)];
