@@ -303,8 +303,6 @@ private:
     SlabFlags& operator=(SlabFlags&&) noexcept = default;
   } slab_done_;
   std::uint64_t contact_epoch_ = 0;
-  std::vector<std::uint32_t> slab_contacts_;  // touching pairs per slab in the last step (batched rows)
-  std::vector<std::size_t> slab_owner_;
   std::vector<double> block_acc_;  // per block: local dissipation, external work, dashpot loss
   // viscous parts of the contact force and torque per grain (track_energy): dashpot, and the
   // tangential dashpot while sliding (booked as Coulomb loss)
@@ -317,9 +315,8 @@ private:
   std::size_t blocks() const { return (p_.size() + block - 1) / block; }
   // The grain range of one iteration of a per-grain parallel loop: the fixed blocks when the loop
   // sums energies (deterministic reductions), else one equal share per thread -- the shares of
-  // kick_drift's static schedule, so each per-grain phase of a step finds a grain's data in the
-  // cache of the core that last wrote it (the contact slabs are shared out by cost instead:
-  // assign_slab_owners).
+  // kick_drift's static schedule and of the contact slabs' owners, so each phase of a step finds
+  // a grain's data in the cache of the core that last wrote it.
   std::size_t loop_block(bool sums) const {
     const std::size_t n = p_.size(), T = static_cast<std::size_t>(std::max(threads_, 1));
     return sums || T == 1 || n == 0 ? block : (n + T - 1) / T;
@@ -526,10 +523,15 @@ private:
     std::vector<EnergyTally> wall_tally;
     if constexpr (Track) wall_tally.assign(nb, EnergyTally{});
     const bool par = threads_ > 1 && n > parallel_threshold;
+    // A slab belongs to the thread whose share of the grain index range holds its middle grain:
+    // the same contiguous shares the per-grain loops' static schedules give each thread, so a
+    // grain's force is summed, kicked and drifted on one core (no cache lines moving between cores
+    // from phase to phase; a dynamic schedule made two threads 1.1x on guo-run4).
+    const auto owner = [&](std::size_t s, std::size_t T) {
+      const std::size_t mid = (static_cast<std::size_t>(nl_.slab_start[s]) + nl_.slab_start[s + 1]) / 2;
+      return n ? std::min(T - 1, mid * T / n) : 0;
+    };
     if (slab_done_.flags.size() != slabs) slab_done_.flags = std::vector<std::atomic<std::uint64_t>>(slabs);
-    if (slab_contacts_.size() != slabs) slab_contacts_.assign(slabs, 0);
-    if (par) assign_slab_owners(static_cast<std::size_t>(threads_));  // before any thread writes slab_contacts_
-    const auto owner = [&](std::size_t s, std::size_t) { return par ? slab_owner_[s] : std::size_t{0}; };
     const std::uint64_t epoch = ++contact_epoch_;
     SINKHOLE_DEM_OMP(omp parallel num_threads(threads_) if(par))
     {
@@ -543,7 +545,7 @@ private:
         EnergyTally dummy;
         EnergyTally& tally = Track ? slab_tally_[s] : dummy;
         if constexpr (!Track && batchable_law<Law>)
-          slab_contacts_[s] = pair_rows_batched<Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt);
+          pair_rows_batched<Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt);
         else
           pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
         slab_done_.flags[s].store(epoch, std::memory_order_release);
@@ -592,27 +594,6 @@ private:
       for (int spin = 0; slab_done_.flags[nb].load(std::memory_order_acquire) != epoch; ++spin) {
         if (spin > 1000) std::this_thread::yield();  // another thread holds it (or shares our core)
       }
-    }
-  }
-  // Contiguous runs of slabs, one per thread, of about equal cost: listed pairs plus 3 per pair
-  // touching in the last step (guo-run4's bed, 2 threads: a slab's time fits 8e-5 per pair and
-  // 2.2e-4 per contact; dense lower slabs cost 2.5x the loose top ones for as many pairs). Equal
-  // grain shares, as the per-grain loops use, left one thread 30% more contact work, the other
-  // waiting at the barrier. A slab goes to the thread whose share of the cost holds its middle.
-  void assign_slab_owners(std::size_t T) {
-    const std::size_t slabs = nl_.slab_start.size() - 1;
-    slab_owner_.resize(slabs);
-    const auto cost = [&](std::size_t s) {
-      return static_cast<double>(nl_.offset[nl_.slab_start[s + 1]] - nl_.offset[nl_.slab_start[s]]) +
-             3.0 * slab_contacts_[s];
-    };
-    double total = 0.0;
-    for (std::size_t s = 0; s < slabs; ++s) total += cost(s);
-    double before = 0.0;
-    for (std::size_t s = 0; s < slabs; ++s) {
-      const double c = cost(s), mid = before + 0.5 * c;
-      slab_owner_[s] = total > 0.0 ? std::min(T - 1, static_cast<std::size_t>(mid * T / total)) : 0;
-      before += c;
     }
   }
   // Thread me's slabs in the order it processes them: by colour; within colour 0 the slabs next
@@ -707,7 +688,7 @@ private:
   // history cleared by a select), each batch is evaluated by the vectorized kernel, and its
   // forces are added in batch order -- a fixed order per slab, so thread-count independent.
   template <bool Periodic>
-  std::uint32_t pair_rows_batched(std::size_t begin, std::size_t end, double dt) {
+  void pair_rows_batched(std::size_t begin, std::size_t end, double dt) {
     const VecD* __restrict x = p_.position.data();
     VecD* __restrict f = p_.force.data();
     SpinD* __restrict t = p_.torque.data();
@@ -758,7 +739,7 @@ private:
     }
     // the batch's count and grain i's position in locals: as struct members they went through
     // memory on every pair (the stores into b's rows may alias them), a store-to-load chain
-    std::uint32_t count = 0, touching_pairs = 0;
+    std::uint32_t count = 0;
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t kb = off[i], ke = off[i + 1];
       double xi[Dim];
@@ -783,7 +764,6 @@ private:
         b.q[count] = q;
         count += touching ? 1u : 0u;
         if (count == ContactBatch<Dim>::capacity) {
-          touching_pairs += count;
           b.count = count;
           flush();
           count = 0;
@@ -792,7 +772,6 @@ private:
     }
     b.count = count;
     flush();
-    return touching_pairs + count;
   }
 
   template <bool Track>
