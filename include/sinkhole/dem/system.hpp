@@ -551,7 +551,10 @@ private:
         slab_done_.flags[s].store(epoch, std::memory_order_release);
       }
       SINKHOLE_DEM_OMP(omp barrier)  // the wall rows touch the grains of every slab
-      if (!walls_.empty()) {
+      if (!walls_.empty() && !Track) {  // shares of equal wall-candidate count (the floor's grains have most)
+        EnergyTally dummy;
+        wall_rows<Track>(wall_share_start(me, T), wall_share_start(me + 1, T), dt, dummy);
+      } else if (!walls_.empty()) {
         SINKHOLE_DEM_OMP(omp for schedule(static))
         for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
           EnergyTally dummy;
@@ -595,6 +598,20 @@ private:
         if (spin > 1000) std::this_thread::yield();  // another thread holds it (or shares our core)
       }
     }
+  }
+  // The first grain of thread k's share of the wall rows: equal shares of wall candidates plus
+  // a tenth of one per grain (a row without candidates costs two loads).
+  std::size_t wall_share_start(std::size_t k, std::size_t T) const {
+    const std::size_t n = p_.size();
+    if (k >= T) return n;
+    const double per_grain = 0.1, target = (nl_.wall_offset[n] + per_grain * n) * static_cast<double>(k) / T;
+    std::size_t lo = 0, hi = n;  // the first i with wall_offset[i] + per_grain i >= target
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (nl_.wall_offset[mid] + per_grain * mid < target) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
   }
   // Thread me's slabs in the order it processes them: by colour; within colour 0 the slabs next
   // to another thread's first (others wait for them), within higher colours those last (they wait
