@@ -23,7 +23,7 @@ function(sinkhole_add_test name)
   endif()
   set(args ${T_ARGS})
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-    # ASan+UBSan runs are about 12x slower (test_coupling: 18 s release, 225 s under ASan -O1)
+    # ASan+UBSan runs are about 12x slower (test_coupling: 18 s release, 225 s under ASan -O1; -Og the same)
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 15")
     if("validation" IN_LIST T_LABELS OR "no_asan" IN_LIST T_LABELS)
       set_target_properties(test_${name} PROPERTIES EXCLUDE_FROM_ALL ON)  # not run under ASan: not built
