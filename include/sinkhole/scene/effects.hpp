@@ -164,6 +164,10 @@ struct DarcyFlow {
       require(c.text("darcy.grid") == grid_key, c.where("darcy.grid") + ": this scene type builds a " + grid_key + " grid");
       require(axisymmetric || !g.wedge, c.where("box.wedge") + ": a wedge scene's water is on the axisymmetric grid "
                                                               "(darcy.grid = \"axisymmetric\")");
+      // k0 is given at the packed porosity; in 2D that is the 3D porosity of the areal voidage.
+      const double n0 = Dim == 2 ? coupling::porosity_3d_from_2d(g.porosity) : g.porosity;
+      require(c.number("darcy.max_porosity") > n0, c.where("darcy.max_porosity") + ": must exceed the packed porosity " +
+                                                       std::to_string(n0) + " (the porosity law's upper clamp)");
       double h = c.si("darcy.cell_size");
       if (h <= 0.0) h = g.place == DefectPlace::none ? 2.0 * d : std::min(2.0 * d, g.defect.size / 3.0);
       double surface = ctx.surface;  // the fluid domain's sand surface (datum: the floor)
@@ -178,9 +182,8 @@ struct DarcyFlow {
 
       typename Coupling::Settings s;
       s.interval = c.si("darcy.interval");
-      // k0 is given at the packed porosity; in 2D that is the 3D porosity of the areal voidage.
-      const double n0 = Dim == 2 ? coupling::porosity_3d_from_2d(g.porosity) : g.porosity;
       s.law = darcy::PorosityLaw{c.si("water.conductivity"), n0};
+      s.law.n_max = c.number("darcy.max_porosity");
       s.law.validate();
       if constexpr (axisymmetric) {
         s.porosity.wedge_angle = g.wedge ? 0.5 * constants::pi : 2.0 * constants::pi;

@@ -105,6 +105,7 @@ inline Schema scene_schema() {
   s.push_back(text_key("darcy.porosity_map", "exact", {"exact", "subsampled", "measurement-sphere"},
                        "porosity map grains -> cells: exact overlap, sub-sampled, or the measurement sphere of Appendix B (preset)"));
   s.push_back(number_key("darcy.tolerance", "1e-10", "relative residual of the steady solve (preset)", 0, 1e-2, false));
+  s.push_back(number_key("darcy.max_porosity", "0.9", "upper clamp of the cell porosity in k(e) = k0 f(e)/f(e0) (Sec. 5.2.3; the thesis states none): a looser cell conducts as if at this porosity", 0, 1, false, false));
   s.push_back(text_key("darcy.flow_law", "darcy", {"darcy", "forchheimer"},
                        "water flow law: Darcy's (Eq. 5.1, the thesis) or Forchheimer's |i| = |q|/k + b |q|^2 with Ergun's b (not the thesis; for pore Re >> 10 at a defect)"));
   s.push_back(number_key("darcy.forchheimer_constant", "1.75", "Ergun's inertial constant c_E in b = c_E (1 - n) / (g n^3 d) (darcy.flow_law = \"forchheimer\")", 0, 10, false));
