@@ -225,3 +225,26 @@ TEST_CASE("the_accuracy_preset_sets_the_defaults_and_explicit_keys_win") {
   CHECK_FALSE(c.given("darcy.cell_size"));
   CHECK(c.si("darcy.interval") == doctest::Approx(0.01));  // the file's own value
 }
+
+// A bed cut by a plane boundary at a known angle from the defect's wall, supplied grains above it
+// and as a two-grain layer over the untouched rim: the fit gives the boundary's angle, not the rim's.
+TEST_CASE("the_erosion_angle_is_the_slope_of_the_boundary_not_the_rim_of_the_crater") {
+  for (const double angle : {35.0, 60.0}) {
+    CAPTURE(angle);
+    scene::SceneGeometry<3> g;
+    g.hi = Vec<3>(0.030, 0.025, 0.045);
+    g.diameter = 1.5e-3;
+    g.place = scene::DefectPlace::side;
+    g.defect_elevation = 0.007;
+    const double d = g.diameter, top = 0.027, slope = std::tan(angle * constants::pi / 180.0);
+    dem::Particles<3> p;
+    for (double x = 0.5 * d; x < 0.030; x += d)
+      for (double y = 0.5 * d; y < 0.025; y += d)
+        for (double z = 0.5 * d; z < top + 2.0 * d; z += d) {
+          const double boundary = std::min(top, 0.004 + slope * x);
+          p.add(Vec<3>(x, y, z), 0.5 * d, 2650.0, Vec<3>::Zero(),
+                z < boundary ? dem::GrainTag::original : dem::GrainTag::supplied);
+        }
+    CHECK(scene::erosion_angle_deg<3>(p, g) == doctest::Approx(angle).epsilon(0.06));
+  }
+}

@@ -112,16 +112,24 @@ inline double at_time(const std::vector<double>& t, const std::vector<double>& v
 /// The erosion angle (Fig. 5.10): the slope of the boundary between original and supplied grains.
 /// In bins of horizontal distance r from the defect (width 2 d), the lowest supplied grain gives the
 /// boundary height z_b(r); a least-squares line z_b = a + b r over the bins between the defect and
-/// two diameters below the surface gives atan(b). NaN when fewer than three bins hold supplied grains.
+/// two diameters below the top of the original grains gives atan(b). NaN when fewer than three bins
+/// qualify. The cut is below the highest original grain, not below the packed surface: supplied
+/// grains lying on the untouched original top (the flat rim of the crater) sit a grain or two below
+/// the packed surface once the supply layer is on it, and counting them or not moved the angle of a
+/// guo-run4 bed between 43 and 64 deg for a millimetre of the cut (docs/validation.md).
 template <int Dim>
-double erosion_angle_deg(const dem::Particles<Dim>& p, const SceneGeometry<Dim>& g, double surface) {
+double erosion_angle_deg(const dem::Particles<Dim>& p, const SceneGeometry<Dim>& g) {
   const double w = 2.0 * g.diameter;
   double rmax = 0.0;
   for (int a = 0; a < Dim - 1; ++a) rmax = std::max(rmax, g.place == DefectPlace::side && a == 0 ? g.extent(0) : 0.5 * g.extent(a));
   const std::size_t nb = static_cast<std::size_t>(std::max(1.0, std::ceil(rmax / w)));
   std::vector<double> zmin(nb, INFINITY);
+  double top = -INFINITY;  // the highest original grain
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.tag[i] != dem::GrainTag::supplied) continue;
+    if (p.tag[i] != dem::GrainTag::supplied) {
+      top = std::max(top, p.position[i][Dim - 1]);
+      continue;
+    }
     const double r = g.distance_from_defect(p.position[i]);
     const auto b = static_cast<std::size_t>(r / w);
     if (b < nb) zmin[b] = std::min(zmin[b], p.position[i][Dim - 1]);
@@ -130,7 +138,7 @@ double erosion_angle_deg(const dem::Particles<Dim>& p, const SceneGeometry<Dim>&
   int m = 0;
   for (std::size_t b = 0; b < nb; ++b) {
     const double z = zmin[b];
-    if (!std::isfinite(z) || z > surface - 2.0 * g.diameter || z < g.defect_elevation) continue;
+    if (!std::isfinite(z) || z > top - 2.0 * g.diameter || z < g.defect_elevation) continue;
     const double r = (static_cast<double>(b) + 0.5) * w;
     sr += r; sz += z; srr += r * r; srz += r * z;
     ++m;
@@ -186,6 +194,13 @@ public:
     if (rows_t_.empty()) add_row(0.0);
     std::uint64_t particle_steps = 0;
     bool stopped = false;
+    // the ETA from this session's stepping alone (not the packing, nor a resumed run's past)
+    const auto loop0 = Clock::now();
+    const double loop_t0 = scene_->time();
+    const auto eta = [&]() {
+      const double done = scene_->time() - loop_t0;
+      return done > 0.0 ? seconds_since(loop0) * (duration - scene_->time()) / done : 0.0;
+    };
     while (scene_->time() < duration - 0.5 * dt) {
       scene_->step();
       particle_steps += scene_->system().size();
@@ -211,7 +226,7 @@ public:
       }
       if (opt_.progress && std::chrono::duration<double>(Clock::now() - last_progress).count() >= 2.0) {
         last_progress = Clock::now();
-        progress(duration, seconds_since(wall0));
+        progress(duration, seconds_since(wall0), eta());
       }
     }
     if (!stopped) {
@@ -225,7 +240,7 @@ public:
     s.completed = !stopped;
     if (!stopped) {
       std::ofstream(opt_.out / "summary.json") << detail::summary_json(s);
-      if (opt_.progress) progress(duration, wall);
+      if (opt_.progress) progress(duration, wall, 0.0);
     }
     return s;
   }
@@ -400,9 +415,8 @@ private:
     in.expect_end();
   }
 
-  void progress(double duration, double wall) const {
+  void progress(double duration, double wall, double eta) const {
     const double t = scene_->time();
-    const double eta = t > 0.0 ? wall * (duration - t) / t : 0.0;
     std::fprintf(stderr, "%s: t = %.4g / %.4g s, wall %.1f s, ETA %.0f s, %zu grains, %llu lost\n",
                  cfg_.text("name").c_str(), t, duration, wall, std::max(0.0, eta), scene_->system().size(),
                  static_cast<unsigned long long>(scene_->grains_lost()));
@@ -425,7 +439,7 @@ private:
     }
     r.has_ratio = r.water_rate > 0.0;
     r.ratio = r.has_ratio ? r.sand_rate / r.water_rate : 0.0;
-    r.erosion_angle_deg = erosion_angle_deg<Dim>(s.system().particles(), s.geometry(), s.surface());
+    r.erosion_angle_deg = erosion_angle_deg<Dim>(s.system().particles(), s.geometry());
     r.max_re = s.max_reynolds();
     r.grains = s.system().size();
     r.simulated_seconds = t_end;
