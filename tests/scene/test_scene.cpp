@@ -1,6 +1,8 @@
 // Scene<Dim, Coord, Effects...>: effects named at compile time; exact save / restore.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
