@@ -6,6 +6,7 @@ scene::RunSummary run_dry_2d(const scene::Config&, const std::string&, scene::Ru
 scene::RunSummary run_dry_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_wet_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_supply_3d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_supply_ergun_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_level_2d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_pipe_polar_2d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_axisym_3d(const scene::Config&, const std::string&, scene::RunOptions);
@@ -18,6 +19,7 @@ const std::vector<Kind>& kinds() {
       {3, {"gravity", "walls"}, run_dry_3d},
       {3, {"gravity", "walls", "darcy", "buoyancy"}, run_wet_3d},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_supply_3d},
+      {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_supply_ergun_3d, "cartesian", "ergun-wenyu"},
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_level_2d},
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_pipe_polar_2d, "polar"},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_axisym_3d, "axisymmetric"},

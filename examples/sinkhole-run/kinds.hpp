@@ -17,6 +17,7 @@ struct Kind {
   std::vector<std::string> effects;  // as listed in a scene file (sorted on lookup)
   RunFn run;
   std::string grid = "cartesian";    // darcy.grid of the scenes with water
+  std::string closure = "darcy-consistent";  // darcy.closure of the scenes with water
 };
 
 const std::vector<Kind>& kinds();

@@ -65,18 +65,24 @@ const sinkhole::run::Kind& pick(const scene::Config& c) {
   auto want = c.list("effects");
   std::sort(want.begin(), want.end());
   want.erase(std::unique(want.begin(), want.end()), want.end());
-  std::string offered;
+  std::string offered, closures;  // closures: those built in for this combination
   for (const auto& k : sinkhole::run::kinds()) {
     auto have = k.effects;
     std::sort(have.begin(), have.end());
     const bool wet = std::find(have.begin(), have.end(), "darcy") != have.end();
-    if (k.dimension == c.integer("dimension") && have == want && (!wet || k.grid == c.text("darcy.grid"))) return k;
+    if (k.dimension == c.integer("dimension") && have == want && (!wet || k.grid == c.text("darcy.grid"))) {
+      if (!wet || k.closure == c.text("darcy.closure")) return k;
+      closures += (closures.empty() ? "" : ", ") + k.closure;
+    }
     offered += offered.empty() ? "" : "; ";
     offered += std::to_string(k.dimension) + "D [";
     for (std::size_t i = 0; i < k.effects.size(); ++i) offered += (i ? ", " : "") + k.effects[i];
     offered += "]";
-    if (wet) offered += " on a " + k.grid + " grid";
+    if (wet) offered += " on a " + k.grid + " grid with the " + k.closure + " closure";
   }
+  if (!closures.empty())
+    throw Error(c.where("darcy.closure") + ": this combination of effects and grid is built into sinkhole-run with the " +
+                closures + " closure only");
   throw Error(c.where("effects") + ": this combination is not built into sinkhole-run; it offers: " + offered);
 }
 

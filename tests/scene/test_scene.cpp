@@ -228,6 +228,22 @@ TEST_CASE("the_accuracy_preset_sets_the_defaults_and_explicit_keys_win") {
   CHECK(c.si("darcy.interval") == doctest::Approx(0.01));  // the file's own value
 }
 
+TEST_CASE("a_scene_type_refuses_a_scene_file_that_names_another_drag_closure") {
+  // the closure is a template parameter of DarcyFlow; darcy.closure must name the type's
+  std::string t = small_scene;
+  t += "[darcy]\nclosure = \"ergun-wenyu\"\n";
+  const Config c = config(t);
+  try {
+    Wet2 s(c);
+    FAIL("no error");
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    CHECK(m.find("test.toml:") == 0);
+    CHECK(m.find("darcy.closure") != std::string::npos);
+    CHECK(m.find("darcy-consistent") != std::string::npos);
+  }
+}
+
 // A bed cut by a plane boundary at a known angle from the defect's wall, supplied grains above it
 // and as a two-grain layer over the untouched rim: the fit gives the boundary's angle, not the rim's.
 TEST_CASE("the_erosion_angle_is_the_slope_of_the_boundary_not_the_rim_of_the_crater") {

@@ -162,6 +162,7 @@ struct DarcyFlow {
       const auto& c = ctx.config;
       const double d = g.diameter;
       require(c.text("darcy.grid") == grid_key, c.where("darcy.grid") + ": this scene type builds a " + grid_key + " grid");
+      require(c.text("darcy.closure") == Closure::name(), c.where("darcy.closure") + ": this scene type drags the grains with the " + Closure::name() + " closure");
       require(axisymmetric || !g.wedge, c.where("box.wedge") + ": a wedge scene's water is on the axisymmetric grid "
                                                               "(darcy.grid = \"axisymmetric\")");
       // k0 is given at the packed porosity; in 2D that is the 3D porosity of the areal voidage.
