@@ -9,6 +9,7 @@ scene::RunSummary run_supply_3d(const scene::Config&, const std::string&, scene:
 scene::RunSummary run_supply_ergun_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_level_2d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_pipe_polar_2d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_pipe_polar_ergun_2d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_axisym_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_level_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_axisym_level_3d(const scene::Config&, const std::string&, scene::RunOptions);
@@ -22,6 +23,7 @@ const std::vector<Kind>& kinds() {
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_supply_ergun_3d, "cartesian", "ergun-wenyu"},
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_level_2d},
       {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_pipe_polar_2d, "polar"},
+      {2, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_pipe_polar_ergun_2d, "polar", "ergun-wenyu"},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_axisym_3d, "axisymmetric"},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_level_3d},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply", "water-level"}, run_axisym_level_3d, "axisymmetric"},
