@@ -109,7 +109,6 @@ public:
       ledger_.eroded_volume += log[k].volume;
     }
     log_seen_ = log.size();
-    if (pending_.empty()) retry_at_ = 0;
     if (!s_.enabled || pending_.empty() || (s.step_count() % s_.every_steps) != 0 || s.step_count() < retry_at_) return;
     Obstacles near(s, s_, pending_);
     std::vector<Lost> waiting;
