@@ -7,10 +7,10 @@
 // checks the two against each other on random contacts, sliding and sticking, fixed grains).
 //
 // A batch lists contacts (pairs whose spheres overlap) by grain indices i, j and history slot
-// q. The kernel reads each contact's inputs through an input policy -- `GatheredContacts`
+// q. The kernel reads each contact's inputs through an input policy -- `StagedContacts` (the
+// inputs first copied into rows by scalar loads: every build) or `GatheredContacts`
 // (positions, velocities, spins, radii and inverse masses through the indices: hardware
-// gathers, AVX-512) or `StagedContacts` (the same inputs first copied into rows by scalar
-// loads: AVX2 and SSE2, whose gathers are slow or absent) -- and leaves the force on i, the
+// gathers, AVX-512; slower than staging on Zen 4, kept as an option) -- and leaves the force on i, the
 // torques on i and j and the updated history in structure-of-arrays rows, for the caller to add
 // and store (a scatter would not vectorize).
 #include <cmath>
@@ -50,9 +50,11 @@ inline constexpr bool batchable_law =
     false;
 #endif
 
-/// The kernel's input policy of this build: gathers with AVX-512, staged rows otherwise.
+/// The kernel's input policy: staged rows in every build. Gathers only with AVX-512 and
+/// SINKHOLE_DEM_GATHERED_INPUTS defined: on Zen 4 staging was 8% faster on BM_Step<3>/10000/1
+/// and 6% on the peers' S1 bed (docs/dem.md, "Staged inputs with AVX-512").
 inline constexpr bool gather_contact_inputs =
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && defined(SINKHOLE_DEM_GATHERED_INPUTS)
     true;
 #else
     false;
