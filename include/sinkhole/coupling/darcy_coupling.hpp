@@ -200,6 +200,7 @@ public:
   void pre_force(S& s) {
     if (!initialised_) exchange(s.particles(), s.time());
   }
+  bool needs_pre_force() const { return !initialised_; }
   /// Exchanges once `interval` of simulated time has passed since the last exchange.
   template <class S>
   void post_step(S& s) {

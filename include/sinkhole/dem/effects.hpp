@@ -7,8 +7,12 @@
 //   void add_force(const Particles<Dim>& p, std::size_t i, Vec<Dim>& f, Spin<Dim>& t) const
 //                                                  per-grain force/torque, called from the
 //                                                  (OpenMP) integration loop: must be thread-safe
+//   bool needs_pre_force() const                   whether pre_force has work this step (without
+//                                                  it: always); a step whose effects need none
+//                                                  runs its drift and forces in one parallel region
 //   void post_step(System& s)                      after the step (and erosion)
 // Gravity, a per-grain force array and a lambda wrapper are provided.
+#include <concepts>
 #include <utility>
 #include <vector>
 
@@ -20,6 +24,8 @@ namespace sinkhole::dem {
 
 template <class E, class S>
 concept HasPreForce = requires(E& e, S& s) { e.pre_force(s); };
+template <class E>
+concept HasPreForceQuery = requires(const E& e) { { e.needs_pre_force() } -> std::convertible_to<bool>; };
 template <class E, class S>
 concept HasPostStep = requires(E& e, S& s) { e.post_step(s); };
 template <class E, int Dim>

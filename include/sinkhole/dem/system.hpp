@@ -177,10 +177,24 @@ public:
         finish<false, false>(effects...);  // total force at the start state, no kick
         forces_valid_ = true;
       }
-      kick_drift(true);
-      rebuild_if_needed(false);
-      compute_forces(dt_, effects...);
-      finish<true, false>(effects...);
+      bool stepped = false;  // the drift, forces and kick in one parallel region (forces_and_kick)
+      if (fusable() && !dirty_ && nl_.reference_position.size() == p_.size() && !(pre_force_needed(effects) || ...)) {
+        stepped = forces_and_kick<true>(dt_, effects...);
+        if (!stepped) {  // the drift asks for a rebuild before the forces
+          rebuild_if_needed(false);
+          stepped = forces_and_kick<false>(dt_, effects...);
+        }
+      }
+      if (!stepped) {
+        kick_drift(true);
+        rebuild_if_needed(false);
+        if (fusable()) {
+          forces_and_kick<false>(dt_, effects...);
+        } else {
+          compute_forces(dt_, effects...);
+          finish<true, false>(effects...);
+        }
+      }
     } else {
       rebuild_if_needed(false);
       compute_forces(dt_, effects...);
@@ -304,6 +318,7 @@ private:
   } slab_done_;
   std::uint64_t contact_epoch_ = 0;
   std::vector<double> block_acc_;  // per block: local dissipation, external work, dashpot loss
+  std::vector<double> thread_disp2_;  // per thread: largest squared drift since the rebuild (forces_and_kick)
   // viscous parts of the contact force and torque per grain (track_energy): dashpot, and the
   // tangential dashpot while sliding (booked as Coulomb loss)
   std::vector<VecD> dash_f_, slip_f_;
@@ -389,42 +404,56 @@ private:
   void kick_drift(bool verlet) {
     (void)verlet;
     const std::size_t n = p_.size();
+    double md2 = 0.0;
+    std::size_t bad = std::numeric_limits<std::size_t>::max();
+    const std::ptrdiff_t nn = static_cast<std::ptrdiff_t>(n);
+    const bool par = threads_ > 1 && n > parallel_threshold;
+    const std::ptrdiff_t share = par ? (nn + threads_ - 1) / threads_ : std::max<std::ptrdiff_t>(nn, 1);
+    SINKHOLE_DEM_OMP(omp parallel for num_threads(threads_) if(par) schedule(static) reduction(max: md2) reduction(min: bad))
+    for (std::ptrdiff_t lo = 0; lo < nn; lo += share)  // one share per thread, as forces_and_kick's
+      kick_drift_range<false>(static_cast<std::size_t>(lo), static_cast<std::size_t>(std::min(nn, lo + share)), md2, bad);
+    max_disp2_ = md2;
+    kick_drift_fault(bad);
+  }
+
+  // Verlet's first half kick and the drift on grains [lo, hi) (with ZeroForces, the forces and
+  // torques are cleared after their last use); md2 and bad are maxed / minned in.
+  template <bool ZeroForces>
+  void kick_drift_range(std::size_t lo, std::size_t hi, double& md2, std::size_t& bad) {
     const double h = 0.5 * dt_;
     const double dt = dt_;
     const double skin2 = settings_.skin * settings_.skin;
-    double md2 = 0.0;
-    std::size_t bad = std::numeric_limits<std::size_t>::max();
-    int what = 0;
-    auto* x = p_.position.data();
-    auto* v = p_.velocity.data();
-    auto* w = p_.spin.data();
-    const auto* f = p_.force.data();
-    const auto* t = p_.torque.data();
-    const double* im = p_.inv_mass.data();
-    const double* ii = p_.inv_inertia.data();
-    const auto* xr = nl_.reference_position.size() >= n ? nl_.reference_position.data() : nullptr;
-    const std::ptrdiff_t nn = static_cast<std::ptrdiff_t>(n);
-    SINKHOLE_DEM_OMP(omp parallel for num_threads(threads_) if(threads_ > 1 && n > parallel_threshold) schedule(static) reduction(max: md2) reduction(min: bad))
-    for (std::ptrdiff_t si = 0; si < nn; ++si) {
-      const std::size_t i = static_cast<std::size_t>(si);
+    auto* __restrict x = p_.position.data();
+    auto* __restrict v = p_.velocity.data();
+    auto* __restrict w = p_.spin.data();
+    auto* __restrict f = p_.force.data();
+    auto* __restrict t = p_.torque.data();
+    const double* __restrict im = p_.inv_mass.data();
+    const double* __restrict ii = p_.inv_inertia.data();
+    const auto* xr = nl_.reference_position.size() >= p_.size() ? nl_.reference_position.data() : nullptr;
+    for (std::size_t i = lo; i < hi; ++i) {
       v[i] += (h * im[i]) * f[i];
       w[i] += (h * ii[i]) * t[i];
+      if constexpr (ZeroForces) {
+        f[i].setZero();
+        t[i] = zero_spin<Dim>();
+      }
       const VecD dx = dt * v[i];
       x[i] += dx;
       const double dx2 = dx.squaredNorm();
       if (xr) md2 = std::max(md2, (x[i] - xr[i]).squaredNorm());
       if (!(dx2 <= skin2 && finite_probe(x[i]) + finite_probe(w[i]) == 0.0)) bad = std::min(bad, i);
     }
-    max_disp2_ = md2;
-    if (bad != std::numeric_limits<std::size_t>::max()) {
-      Fault fl{bad, 0};
-      if (!v[bad].allFinite()) fl.what = 1;
-      else if (!x[bad].allFinite()) fl.what = 2;
-      else if (!spin_finite(w[bad])) fl.what = 5;
-      else fl.what = 6;
-      (void)what;
-      throw_fault(fl, false);
-    }
+  }
+
+  void kick_drift_fault(std::size_t bad) {
+    if (bad == std::numeric_limits<std::size_t>::max()) return;
+    Fault fl{bad, 0};
+    if (!p_.velocity[bad].allFinite()) fl.what = 1;
+    else if (!p_.position[bad].allFinite()) fl.what = 2;
+    else if (!spin_finite(p_.spin[bad])) fl.what = 5;
+    else fl.what = 6;
+    throw_fault(fl, false);
   }
 
   template <class... Effects>
@@ -514,8 +543,84 @@ private:
     }
   }
 
-  template <bool Track, bool Periodic>
-  void contacts(double dt) {
+  // Whether a Verlet step may run its contacts and its closing kick in one parallel region
+  // (forces_and_kick): no energy sums (their blocks are fixed, not per thread) and no serial
+  // pairs across a wedge's sides after the coloured loop.
+  bool fusable() const { return !settings_.track_energy && nl_.cross_i.empty(); }
+
+  // A Verlet step's phases after the drift in one parallel region: each thread zeroes the
+  // forces of its grain share (with KickDrift: first kicks and drifts it, kick_drift), runs its
+  // slabs, then its share's wall rows and closing kick (finish<true, false>; a wall row and the
+  // kick touch only their own grain, so after the barrier that ends the slabs no thread waits
+  // for another): per step three fork/joins and a barrier fewer than the separate phases, with
+  // the same operations per grain in the same order (the same bits). With KickDrift, false when
+  // the drift calls for a neighbour rebuild before the forces (then not computed).
+  template <bool KickDrift, class... Effects>
+  bool forces_and_kick(double dt_hist, Effects&... effects) {
+    if constexpr (!KickDrift) (pre_force_one(effects), ...);  // with KickDrift, none is needed
+    const std::size_t none = std::numeric_limits<std::size_t>::max();
+    const double half_skin2 = 0.25 * settings_.skin * settings_.skin;
+    std::atomic<std::size_t> bad{none}, drift_bad{none};
+    const auto lower = [](std::atomic<std::size_t>& to, std::size_t v) {
+      for (std::size_t b = to.load(); v < b && !to.compare_exchange_weak(b, v);) {
+      }
+    };
+    thread_disp2_.assign(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
+    const auto head = [&](std::size_t lo, std::size_t hi, std::size_t me) {
+      if constexpr (KickDrift) {
+        std::size_t b = none;
+        double md2 = 0.0;  // a local: thread_disp2_'s entries share a cache line
+        kick_drift_range<true>(lo, hi, md2, b);
+        thread_disp2_[me] = md2;
+        lower(drift_bad, b);
+      } else {
+        for (std::size_t i = lo; i < hi; ++i) {
+          p_.force[i].setZero();
+          p_.torque[i] = zero_spin<Dim>();
+        }
+      }
+    };
+    const auto proceed = [&]() {  // every thread decides alike, from what all wrote before the barrier
+      if constexpr (!KickDrift) return true;
+      double md2 = 0.0;
+      for (const double d : thread_disp2_) md2 = std::max(md2, d);
+      return drift_bad.load() == none && md2 <= half_skin2;
+    };
+    const auto tail = [&](std::size_t lo, std::size_t hi) {
+      EnergyTally dummy;
+      if (!walls_.empty()) wall_rows<false>(lo, hi, dt_hist, dummy);
+      double md2 = 0.0;
+      std::size_t my_bad = none;
+      finish_range<true, false>(lo, hi, false, nullptr, md2, my_bad, effects...);
+      lower(bad, my_bad);
+    };
+    const FusedPhases<decltype(head), decltype(proceed), decltype(tail)> phases{head, proceed, tail};
+    if (nl_.periodic) contacts<false, true>(dt_hist, &phases);
+    else contacts<false, false>(dt_hist, &phases);
+    if constexpr (KickDrift) {
+      max_disp2_ = 0.0;
+      for (const double d : thread_disp2_) max_disp2_ = std::max(max_disp2_, d);
+      kick_drift_fault(drift_bad.load());
+      if (!phases.proceed()) return false;
+    }
+    record_fault(bad.load());
+    return true;
+  }
+  // The per-thread phases around the slabs (forces_and_kick), each on the thread's grain share:
+  // head(lo, hi, thread) before the slabs, proceed() after head's barrier, tail(lo, hi) after
+  // the slabs.
+  template <class Head, class Proceed, class Tail>
+  struct FusedPhases {
+    Head head;
+    Proceed proceed;
+    Tail tail;
+  };
+
+  // With `phases`, each thread runs phases->head on its grain share first, then (if
+  // phases->proceed()) its slabs and phases->tail instead of the wall rows.
+  template <bool Track, bool Periodic, class Phases = std::nullptr_t>
+  void contacts(double dt, const Phases* phases = nullptr) {
+    constexpr bool fused = !std::is_same_v<Phases, std::nullptr_t>;
     const std::size_t slabs = nl_.slab_start.size() - 1;
     if constexpr (Track) slab_tally_.assign(slabs, EnergyTally{});
     const std::size_t n = p_.size();
@@ -540,27 +645,38 @@ private:
 #else
       const std::size_t T = 1, me = 0;
 #endif
-      for (const std::size_t s : slab_schedule(T, me, owner)) {
-        wait_for_lower_colours(s, epoch);
-        EnergyTally dummy;
-        EnergyTally& tally = Track ? slab_tally_[s] : dummy;
-        if constexpr (!Track && batchable_law<Law>)
-          pair_rows_batched<Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt);
-        else
-          pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
-        slab_done_.flags[s].store(epoch, std::memory_order_release);
+      const std::size_t share = (n + T - 1) / T, lo = std::min(n, me * share), hi = std::min(n, lo + share);
+      bool proceed = true;
+      if constexpr (fused) {
+        phases->head(lo, hi, me);
+        SINKHOLE_DEM_OMP(omp barrier)
+        proceed = phases->proceed();
       }
-      SINKHOLE_DEM_OMP(omp barrier)  // the wall rows touch the grains of every slab
-      if (!walls_.empty() && !Track) {  // shares of equal wall-candidate count (the floor's grains have most)
-        EnergyTally dummy;
-        wall_rows<Track>(wall_share_start(me, T), wall_share_start(me + 1, T), dt, dummy);
-      } else if (!walls_.empty()) {
-        SINKHOLE_DEM_OMP(omp for schedule(static))
-        for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
+      if (proceed) {
+        for (const std::size_t s : slab_schedule(T, me, owner)) {
+          wait_for_lower_colours(s, epoch);
           EnergyTally dummy;
-          EnergyTally& tally = Track ? wall_tally[static_cast<std::size_t>(b)] : dummy;
-          const std::size_t lo = static_cast<std::size_t>(b) * bs;
-          wall_rows<Track>(lo, std::min(n, lo + bs), dt, tally);
+          EnergyTally& tally = Track ? slab_tally_[s] : dummy;
+          if constexpr (!Track && batchable_law<Law>)
+            pair_rows_batched<Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt);
+          else
+            pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
+          slab_done_.flags[s].store(epoch, std::memory_order_release);
+        }
+        SINKHOLE_DEM_OMP(omp barrier)  // the wall rows touch the grains of every slab
+        if constexpr (fused) {
+          phases->tail(lo, hi);
+        } else if (!walls_.empty() && !Track) {  // shares of equal wall-candidate count (the floor's grains have most)
+          EnergyTally dummy;
+          wall_rows<Track>(wall_share_start(me, T), wall_share_start(me + 1, T), dt, dummy);
+        } else if (!walls_.empty()) {
+          SINKHOLE_DEM_OMP(omp for schedule(static))
+          for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
+            EnergyTally dummy;
+            EnergyTally& tally = Track ? wall_tally[static_cast<std::size_t>(b)] : dummy;
+            const std::size_t first = static_cast<std::size_t>(b) * bs;
+            wall_rows<Track>(first, std::min(n, first + bs), dt, tally);
+          }
         }
       }
     }
@@ -844,100 +960,15 @@ private:
     const bool track = settings_.track_energy && Kick;
     const std::size_t bs = loop_block(track), nb = (n + bs - 1) / bs;
     if (track) block_acc_.assign(4 * nb, 0.0);
-    const double alpha = settings_.local_damping;
-    const double dt = dt_;
-    const double kick = Drift ? dt_ : 0.5 * dt_;
-    const double h = 0.5 * settings_.skin;
-    const double skin2 = settings_.skin * settings_.skin;
     double md2 = 0.0;
     std::size_t bad = std::numeric_limits<std::size_t>::max();
     const std::ptrdiff_t nbb = static_cast<std::ptrdiff_t>(nb);
     SINKHOLE_DEM_OMP(omp parallel for num_threads(threads_) if(threads_ > 1 && n > parallel_threshold) schedule(static) reduction(max: md2) reduction(min: bad))
     for (std::ptrdiff_t b = 0; b < nbb; ++b) {
       const std::size_t lo = static_cast<std::size_t>(b) * bs;
-      const std::size_t hi = std::min(n, lo + bs);
-      double diss = 0.0, work = 0.0, visc = 0.0, slip = 0.0;
-      for (std::size_t c0 = lo; c0 < hi; c0 += finish_chunk) {
-        const std::size_t c1 = std::min(hi, c0 + finish_chunk);
-        // Without energy sums, the effects and the local damping go first, chunk by chunk
-        // (cache-resident), the damping as a flat loop over the components, which vectorizes
-        // (the per-grain form did not: 10 ns a grain). The same operations in the same order.
-        if (!track) {
-          if constexpr (sizeof...(Effects) > 0)
-            for (std::size_t i = c0; i < c1; ++i) {
-              VecD fe = VecD::Zero();
-              SpinD te = zero_spin<Dim>();
-              (add_force_one(effects, i, fe, te), ...);
-              p_.force[i] += fe;
-              p_.torque[i] += te;
-            }
-          if (alpha > 0.0) {
-            constexpr std::size_t S = Dim == 3 ? 3 : 1;
-            static_assert(sizeof(VecD) == Dim * sizeof(double) && sizeof(SpinD) == S * sizeof(double));
-            damp_components(p_.force[c0].data(), p_.velocity[c0].data(), Dim * (c1 - c0), alpha);
-            damp_components(reinterpret_cast<double*>(&p_.torque[c0]), reinterpret_cast<const double*>(&p_.spin[c0]),
-                            S * (c1 - c0), alpha);
-          }
-        }
-        for (std::size_t i = c0; i < c1; ++i) {
-          VecD& f = p_.force[i];
-          SpinD& t = p_.torque[i];
-          VecD& v = p_.velocity[i];
-          SpinD& w = p_.spin[i];
-          // Energy bookkeeping: in velocity Verlet the work of a force F_n over the steps is
-          // exactly sum F_n . v_n dt with the synchronised velocity v_n (the mean of the half-step
-          // velocities around it), so the effects' work, the local damping and the contact
-          // dashpots (summed per grain in dash_f_: the pair sum of F_d . v_rel) are booked with
-          // v after the kick.
-          VecD fe = VecD::Zero();
-          SpinD te = zero_spin<Dim>();
-          if constexpr (sizeof...(Effects) > 0) {
-            if (track) {
-              (add_force_one(effects, i, fe, te), ...);
-              f += fe;
-              t += te;
-            }
-          }
-          VecD floc = VecD::Zero();
-          SpinD tloc = zero_spin<Dim>();
-          if (track && alpha > 0.0) {  // branch-free signs: the velocities of a settled bed are noise
-            for (int a = 0; a < Dim; ++a) floc[a] = -alpha * std::abs(f[a]) * sign_of(v[a]);
-            if constexpr (Dim == 2) {
-              tloc = -alpha * std::abs(t) * sign_of(w);
-            } else {
-              for (int a = 0; a < 3; ++a) tloc[a] = -alpha * std::abs(t[a]) * sign_of(w[a]);
-            }
-            f += floc;
-            t += tloc;
-          }
-          if (!(finite_probe(f) + finite_probe(t) == 0.0)) bad = std::min(bad, i);
-          if constexpr (Kick) {
-            v += (kick * p_.inv_mass[i]) * f;
-            w += (kick * p_.inv_inertia[i]) * t;
-          }
-          if (track) {
-            work += (fe.dot(v) + spin_dot(te, w)) * dt;
-            diss -= (floc.dot(v) + spin_dot(tloc, w)) * dt;
-            visc -= (dash_f_[i].dot(v) + spin_dot(dash_t_[i], w)) * dt;  // contact dashpots
-            slip -= (slip_f_[i].dot(v) + spin_dot(slip_t_[i], w)) * dt;
-          }
-          if constexpr (Drift) {
-            const VecD dx = dt * v;
-            p_.position[i] += dx;
-            md2 = std::max(md2, (p_.position[i] - nl_.reference_position[i]).squaredNorm());
-            if (!(dx.squaredNorm() <= skin2 && finite_probe(p_.position[i]) == 0.0)) bad = std::min(bad, i);
-          }
-        }
-      }
-      if (track) {
-        double* acc = &block_acc_[4 * static_cast<std::size_t>(b)];
-        acc[0] = diss;
-        acc[1] = work;
-        acc[2] = visc;
-        acc[3] = slip;
-      }
+      finish_range<Kick, Drift>(lo, std::min(n, lo + bs), track, track ? &block_acc_[4 * static_cast<std::size_t>(b)] : nullptr,
+                                md2, bad, effects...);
     }
-    (void)h;
     if constexpr (Drift) max_disp2_ = md2;
     if (track)
       for (std::size_t b = 0; b < nb; ++b) {
@@ -946,6 +977,103 @@ private:
         ledger_.dissipated_viscous += block_acc_[4 * b + 2];
         ledger_.dissipated_friction += block_acc_[4 * b + 3];
       }
+    record_fault(bad);
+  }
+
+  // finish on grains [lo, hi): md2 and bad are maxed / minned in, acc (with track) receives the
+  // range's local dissipation, external work, dashpot and slip losses.
+  // (inlined into its callers: as a function of its own GCC stopped inlining the effects' forces)
+  template <bool Kick, bool Drift, class... Effects>
+  SINKHOLE_DEM_INLINE void finish_range(std::size_t lo, std::size_t hi, bool track, double* acc, double& md2, std::size_t& bad,
+                    Effects&... effects) {
+    const double alpha = settings_.local_damping;
+    const double dt = dt_;
+    const double kick = Drift ? dt_ : 0.5 * dt_;
+    const double skin2 = settings_.skin * settings_.skin;
+    double diss = 0.0, work = 0.0, visc = 0.0, slip = 0.0;
+    for (std::size_t c0 = lo; c0 < hi; c0 += finish_chunk) {
+      const std::size_t c1 = std::min(hi, c0 + finish_chunk);
+      // Without energy sums, the effects and the local damping go first, chunk by chunk
+      // (cache-resident), the damping as a flat loop over the components, which vectorizes
+      // (the per-grain form did not: 10 ns a grain). The same operations in the same order.
+      if (!track) {
+        if constexpr (sizeof...(Effects) > 0)
+          for (std::size_t i = c0; i < c1; ++i) {
+            VecD fe = VecD::Zero();
+            SpinD te = zero_spin<Dim>();
+            (add_force_one(effects, i, fe, te), ...);
+            p_.force[i] += fe;
+            p_.torque[i] += te;
+          }
+        if (alpha > 0.0) {
+          constexpr std::size_t S = Dim == 3 ? 3 : 1;
+          static_assert(sizeof(VecD) == Dim * sizeof(double) && sizeof(SpinD) == S * sizeof(double));
+          damp_components(p_.force[c0].data(), p_.velocity[c0].data(), Dim * (c1 - c0), alpha);
+          damp_components(reinterpret_cast<double*>(&p_.torque[c0]), reinterpret_cast<const double*>(&p_.spin[c0]),
+                          S * (c1 - c0), alpha);
+        }
+      }
+      for (std::size_t i = c0; i < c1; ++i) {
+        VecD& f = p_.force[i];
+        SpinD& t = p_.torque[i];
+        VecD& v = p_.velocity[i];
+        SpinD& w = p_.spin[i];
+        // Energy bookkeeping: in velocity Verlet the work of a force F_n over the steps is
+        // exactly sum F_n . v_n dt with the synchronised velocity v_n (the mean of the half-step
+        // velocities around it), so the effects' work, the local damping and the contact
+        // dashpots (summed per grain in dash_f_: the pair sum of F_d . v_rel) are booked with
+        // v after the kick.
+        VecD fe = VecD::Zero();
+        SpinD te = zero_spin<Dim>();
+        if constexpr (sizeof...(Effects) > 0) {
+          if (track) {
+            (add_force_one(effects, i, fe, te), ...);
+            f += fe;
+            t += te;
+          }
+        }
+        VecD floc = VecD::Zero();
+        SpinD tloc = zero_spin<Dim>();
+        if (track && alpha > 0.0) {  // branch-free signs: the velocities of a settled bed are noise
+          for (int a = 0; a < Dim; ++a) floc[a] = -alpha * std::abs(f[a]) * sign_of(v[a]);
+          if constexpr (Dim == 2) {
+            tloc = -alpha * std::abs(t) * sign_of(w);
+          } else {
+            for (int a = 0; a < 3; ++a) tloc[a] = -alpha * std::abs(t[a]) * sign_of(w[a]);
+          }
+          f += floc;
+          t += tloc;
+        }
+        if (!(finite_probe(f) + finite_probe(t) == 0.0)) bad = std::min(bad, i);
+        if constexpr (Kick) {
+          v += (kick * p_.inv_mass[i]) * f;
+          w += (kick * p_.inv_inertia[i]) * t;
+        }
+        if (track) {
+          work += (fe.dot(v) + spin_dot(te, w)) * dt;
+          diss -= (floc.dot(v) + spin_dot(tloc, w)) * dt;
+          visc -= (dash_f_[i].dot(v) + spin_dot(dash_t_[i], w)) * dt;  // contact dashpots
+          slip -= (slip_f_[i].dot(v) + spin_dot(slip_t_[i], w)) * dt;
+        }
+        if constexpr (Drift) {
+          const VecD dx = dt * v;
+          p_.position[i] += dx;
+          md2 = std::max(md2, (p_.position[i] - nl_.reference_position[i]).squaredNorm());
+          if (!(dx.squaredNorm() <= skin2 && finite_probe(p_.position[i]) == 0.0)) bad = std::min(bad, i);
+        }
+      }
+    }
+    if (track) {
+      acc[0] = diss;
+      acc[1] = work;
+      acc[2] = visc;
+      acc[3] = slip;
+    }
+  }
+
+  // A non-finite force, torque, velocity or position found at grain `bad` (none: the maximum):
+  // kept as the step's pending error, thrown at its end.
+  void record_fault(std::size_t bad) {
     if (bad != std::numeric_limits<std::size_t>::max() && pending_error_.empty()) {
       Fault fl{bad, 3};
       if (!p_.force[bad].allFinite()) fl.what = 3;
@@ -1011,6 +1139,12 @@ private:
     for (auto it = to_remove.rbegin(); it != to_remove.rend(); ++it) p_.remove_at(*it);
   }
 
+  template <class E>
+  bool pre_force_needed(const E& e) const {
+    if constexpr (!HasPreForce<E, System>) return false;
+    else if constexpr (HasPreForceQuery<E>) return e.needs_pre_force();
+    else return true;
+  }
   template <class E>
   void pre_force_one(E& e) {
     if constexpr (HasPreForce<E, System>) e.pre_force(*this);
