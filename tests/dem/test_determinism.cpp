@@ -14,9 +14,12 @@ using namespace sinkhole::dem;
 namespace {
 
 template <int Dim>
-System<Dim> agitated_bed(int threads, bool periodic_vertical, bool track_energy) {
+System<Dim> agitated_bed(int threads, bool periodic_vertical, bool track_energy, double skin = 0.15e-3,
+                         bool one_region_step = true) {
   SystemSettings s;
   s.threads = threads;
+  s.skin = skin;
+  s.one_region_step = one_region_step;
   s.track_energy = track_energy;  // without: the batched contact loop of an AVX-512 build
   const double r = 0.75e-3;
   const int side = Dim == 2 ? 40 : 12;
@@ -82,8 +85,50 @@ void check_one_vs_two_threads(bool periodic_vertical, bool track_energy = true, 
   CHECK(e1.elastic_tangential == e2.elastic_tangential);
 }
 
+// An effect with a pre_force hook that does nothing and says whether it has work: with work,
+// System runs the drift in a parallel region of its own, then the contacts and the kick in one;
+// without, all three in one (System::forces_and_kick).
+struct IdleHook {
+  bool work = true;
+  int calls = 0;
+  template <class S>
+  void pre_force(S&) { ++calls; }
+  bool needs_pre_force() const { return work; }
+};
+
+template <int Dim>
+void check_one_region_step_matches_separate_phases() {
+  const double skin = 5e-5;  // small: the drift asks for rebuilds inside the one-region step
+  auto separate = agitated_bed<Dim>(2, false, false, skin, false);  // four regions per step
+  auto drift_apart = agitated_bed<Dim>(2, false, false, skin);
+  auto one_region = agitated_bed<Dim>(2, false, false, skin);
+  Gravity<Dim> g;
+  IdleHook busy, idle, idle2;
+  idle.work = idle2.work = false;
+  const int steps = 150;
+  for (int k = 0; k < steps; ++k) {
+    separate.step(g, idle2);
+    drift_apart.step(g, busy);
+    one_region.step(g, idle);
+  }
+  CHECK(busy.calls == steps + 1);  // and once for the start state's forces
+  CHECK(idle.calls < steps / 2);   // the start state, and where the drift asked for a rebuild
+  CHECK(one_region.neighbor_list().build_count() > 5);
+  for (const auto* s : {&drift_apart, &one_region}) {
+    CHECK(bit_equal(separate.particles().id, s->particles().id));
+    CHECK(bit_equal(separate.particles().position, s->particles().position));
+    CHECK(bit_equal(separate.particles().velocity, s->particles().velocity));
+    CHECK(bit_equal(separate.particles().spin, s->particles().spin));
+    CHECK(bit_equal(separate.particles().force, s->particles().force));
+  }
+}
+
 }  // namespace
 
+TEST_CASE("a_step_in_one_parallel_region_gives_the_bits_of_the_separate_phases") {
+  check_one_region_step_matches_separate_phases<3>();
+  check_one_region_step_matches_separate_phases<2>();
+}
 TEST_CASE("one_and_two_threads_give_bit_identical_trajectories_3d") { check_one_vs_two_threads<3>(false); }
 TEST_CASE("one_and_two_threads_give_bit_identical_trajectories_2d") { check_one_vs_two_threads<2>(false); }
 TEST_CASE("one_and_two_threads_bit_identical_with_periodic_vertical_side") { check_one_vs_two_threads<3>(true); }

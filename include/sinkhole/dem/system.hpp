@@ -60,6 +60,8 @@ struct SystemSettings {
   bool track_energy = false;                   // fill Energy's elastic and dissipated terms
   double safety = default_time_step_safety;    // for auto_time_step() and the guard's warning
   int threads = 0;                             // OpenMP threads; 0 = omp_get_max_threads()
+  bool one_region_step = true;                 // a Verlet step's phases in one parallel region where
+                                               // possible (same bits; false: separate phases)
 };
 
 template <int Dim, class Law = LinearLaw<Dim>>
@@ -546,7 +548,7 @@ private:
   // Whether a Verlet step may run its contacts and its closing kick in one parallel region
   // (forces_and_kick): no energy sums (their blocks are fixed, not per thread) and no serial
   // pairs across a wedge's sides after the coloured loop.
-  bool fusable() const { return !settings_.track_energy && nl_.cross_i.empty(); }
+  bool fusable() const { return settings_.one_region_step && !settings_.track_energy && nl_.cross_i.empty(); }
 
   // A Verlet step's phases after the drift in one parallel region: each thread zeroes the
   // forces of its grain share (with KickDrift: first kicks and drifts it, kick_drift), runs its
