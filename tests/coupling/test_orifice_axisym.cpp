@@ -1,6 +1,7 @@
 // orifice-crown-axisym (Ch. 4, Sec. 4.3.5): the built-in scene file shrunk to a 15 mm quarter
 // block with soft contacts (kn = ks = 1e5 N/m), so that one coupling interval takes seconds.
-//  - the wedge DEM: every grain lies in the 90 deg sector about the orifice's axis, and the
+//  - the wedge DEM: every grain lies in the 90 deg sector about the orifice's axis (up to the
+//    half skin it may move between wraps), and the
 //    porosity map over the axisymmetric cells (each holds a quarter annulus of grains) gives the
 //    grains' porosity;
 //  - the first exchange: the bed's Q_w lies within the Dirichlet and Thomson bounds that a
@@ -48,10 +49,12 @@ TEST_CASE("orifice_crown_axisym_wedge_scene_matches_a_uniform_bed_and_loses_grai
   using namespace orifice_axisym_test;
   Axisym3d s(small_config());
   const auto& p = s.system().particles();
+  // grains are wrapped into the sector at neighbour rebuilds, so one may lie beyond a side
+  // (the planes y = 0 and x = 0) by what it has moved since: at most half the skin
+  const double beyond = 0.5 * s.system().settings().skin + 1e-12;
   for (const auto& x : p.position) {
-    const double phi = std::atan2(x[1], x[0]);
-    REQUIRE(phi >= -1e-12);
-    REQUIRE(phi <= 0.5 * constants::pi + 1e-12);
+    REQUIRE(x[0] >= -beyond);
+    REQUIRE(x[1] >= -beyond);
   }
   auto& fluid = s.effect<scene::DarcyFlow<>>();
   const auto& r0 = fluid.coupling().last_exchange();

@@ -4,7 +4,9 @@
 // (mu_r = 0.2) stands near 36 deg (coarse: few surface bins on each flank).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "validation_helpers.hpp"
 
@@ -34,16 +36,25 @@ TEST_CASE("settled_periodic_column_stress_matches_fig_7_6a_and_energy_balance_cl
 }
 
 TEST_CASE("small_poured_heap_with_epsd_rolling_stands_near_36_deg") {
-  HeapSetup h;
-  h.base = 18.0;
-  h.depth = 3.0;
-  h.pour_rate = 300.0;
-  h.pour_time = 1.2;
-  h.settle_time = 0.3;
-  h.mu_r = 0.2;
-  const HeapResult r = pour_heap(h);
-  MESSAGE("short heap: " << r.angle << " deg (flanks " << r.left << ", " << r.right << "), " << r.grains << " grains");
-  CHECK(r.grains > 100);
-  CHECK(r.angle > 28.0);
-  CHECK(r.angle < 44.0);
+  // a heap of ~250 grains is noisy (one seed's flanks differ by up to 16 deg): the median of
+  // three seeds' angles
+  std::vector<double> angles;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    HeapSetup h;
+    h.base = 18.0;
+    h.depth = 3.0;
+    h.pour_rate = 300.0;
+    h.pour_time = 1.2;
+    h.settle_time = 0.3;
+    h.mu_r = 0.2;
+    h.seed = seed;
+    const HeapResult r = pour_heap(h);
+    MESSAGE("short heap, seed " << seed << ": " << r.angle << " deg (flanks " << r.left << ", " << r.right << "), "
+                                << r.grains << " grains");
+    CHECK(r.grains > 100);
+    angles.push_back(r.angle);
+  }
+  std::sort(angles.begin(), angles.end());
+  CHECK(angles[1] > 28.0);
+  CHECK(angles[1] < 44.0);
 }

@@ -1,6 +1,8 @@
-// Energy bookkeeping: without damping the energy error shrinks as dt^2 (velocity Verlet) and
-// stays below 1e-3 at the default step; with friction, damping and gravity the balance
-// kinetic + elastic + dissipated - external work closes.
+// Energy bookkeeping: without damping, plain velocity Verlet's energy error shrinks as dt^2;
+// with the contact-edge correction (the default, contact_edge_factor in linear_normal.hpp) a
+// head-on pair keeps its energy to rounding and a small pack stays far below 1e-3 at the
+// default step; with friction, damping and gravity the balance kinetic + elastic + dissipated
+// - external work closes.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -15,9 +17,11 @@ using namespace sinkhole::dem;
 using namespace dem_test;
 
 namespace {
-SystemSettings undamped_tracked() {
+// With energy tracking System takes the per-contact law; without, the batch kernel (GCC,
+// x86-64): at the contact-free instants the errors are measured at, the energy is kinetic.
+SystemSettings undamped_settings(bool track) {
   SystemSettings s = undamped();
-  s.track_energy = true;
+  s.track_energy = track;
   return s;
 }
 
@@ -32,19 +36,22 @@ double collision_time(double r_grain) {
 }
 
 template <int Dim>
-LinearLaw<Dim> frictionless() {
+LinearLaw<Dim> frictionless(bool edges) {
   LinearLaw<Dim> law = table_5_1_law<Dim>();
   law.tangential.mu = 0.0;
+  law.normal.edge_correction = edges;
   return law;
 }
 
+double default_step() { return 0.2 * std::sqrt(2650.0 * sphere_volume(r) / 1e8); }  // DESIGN section 5
+
 // Relative energy change of one head-on collision, averaged over entry phases.
 template <int Dim>
-double pair_error(double dt) {
+double pair_error(double dt, bool edges, bool track = true) {
   const int phases = 16;
   double sum = 0.0;
   for (int t = 0; t < phases; ++t) {
-    System<Dim> sys(frictionless<Dim>(), frictionless<Dim>(), Domain<Dim>{}, undamped_tracked());
+    System<Dim> sys(frictionless<Dim>(edges), frictionless<Dim>(edges), Domain<Dim>{}, undamped_settings(track));
     Vec<Dim> x = Vec<Dim>::Zero(), v = Vec<Dim>::Zero();
     x[0] = 2 * r + 0.5 * dt * (3.0 + (t + 0.5) / phases);  // v = 0.5 m/s: contact after 3-4 steps
     v[0] = -0.5;
@@ -64,7 +71,7 @@ double pair_error(double dt) {
 // RMS relative energy error over the contact-free instants of a dense periodic gas of
 // frictionless grains (tens of collisions), over 16 seeds.
 template <int Dim>
-double pack_error(double dt) {
+double pack_error(double dt, bool edges, bool track = true) {
   double acc = 0.0;
   int count = 0;
   for (unsigned seed = 1; seed <= 16; ++seed) {
@@ -72,8 +79,9 @@ double pack_error(double dt) {
     const double spacing = 2.05 * r;
     std::array<bool, Dim> per{};
     per.fill(true);
-    System<Dim> sys(frictionless<Dim>(), frictionless<Dim>(),
-                    Domain<Dim>::box(Vec<Dim>::Zero(), Vec<Dim>::Constant(side * spacing), per), undamped_tracked());
+    System<Dim> sys(frictionless<Dim>(edges), frictionless<Dim>(edges),
+                    Domain<Dim>::box(Vec<Dim>::Zero(), Vec<Dim>::Constant(side * spacing), per),
+                    undamped_settings(track));
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::array<int, Dim> c{};
@@ -137,29 +145,62 @@ void check_order_two(F error_at, const char* what, int dim) {
 
 }  // namespace
 
-TEST_CASE("undamped_bouncing_pair_energy_error_shrinks_as_dt_squared") {
-  check_order_two([](double dt) { return pair_error<2>(dt); }, "pair", 2);
-  check_order_two([](double dt) { return pair_error<3>(dt); }, "pair", 3);
+TEST_CASE("undamped_bouncing_pair_energy_error_shrinks_as_dt_squared_with_plain_verlet") {
+  check_order_two([](double dt) { return pair_error<2>(dt, false); }, "pair", 2);
+  check_order_two([](double dt) { return pair_error<3>(dt, false); }, "pair", 3);
 }
 
-TEST_CASE("undamped_small_pack_energy_error_shrinks_as_dt_squared") {
-  check_order_two([](double dt) { return pack_error<2>(dt); }, "pack", 2);
-  check_order_two([](double dt) { return pack_error<3>(dt); }, "pack", 3);
+TEST_CASE("undamped_small_pack_energy_error_shrinks_as_dt_squared_with_plain_verlet") {
+  check_order_two([](double dt) { return pack_error<2>(dt, false); }, "pack", 2);
+  check_order_two([](double dt) { return pack_error<3>(dt, false); }, "pack", 3);
 }
 
-TEST_CASE("undamped_pair_energy_error_at_the_default_step") {
-  // dt = 0.2 sqrt(m/k) (DESIGN section 5) and half of it, phase-averaged: the observed level
-  // is reported in docs/dem.md; here: below 1e-3 at half the default step, and shrinking.
-  const double m = 2650.0 * sphere_volume(r);
-  const double e_default = pair_error<3>(0.2 * std::sqrt(m / 1e8));
-  const double e_half = pair_error<3>(0.1 * std::sqrt(m / 1e8));
-  MESSAGE("pair energy error: ", e_default, " at the default step, ", e_half, " at half of it");
-  CHECK(e_half < 1e-3);
-  CHECK(e_half < e_default);
+TEST_CASE("plain_verlet_pair_energy_error_at_the_default_step") {
+  // phase-averaged, at dt = 0.2 sqrt(m/k) and half of it: below 1e-3 only at half the step;
   // between these steps the error is not monotone: it depends on where the collision time
   // falls between steps (docs/dem.md), e.g. larger at safety 0.15 than at 0.2
+  const double e_default = pair_error<3>(default_step(), false);
+  const double e_half = pair_error<3>(0.5 * default_step(), false);
+  MESSAGE("plain Verlet pair energy error: ", e_default, " at the default step, ", e_half, " at half of it");
+  CHECK(e_default > 1e-3);
+  CHECK(e_half < 1e-3);
+  CHECK(e_half < e_default);
   for (const double safety : {0.05, 0.075, 0.125, 0.15, 0.175, 0.25})
-    MESSAGE("safety ", safety, ": pair energy error ", pair_error<3>(safety * std::sqrt(m / 1e8)));
+    MESSAGE("safety ", safety, ": plain Verlet pair energy error ", pair_error<3>(safety / 0.2 * default_step(), false));
+}
+
+TEST_CASE("with_the_edge_correction_a_head_on_pair_keeps_its_energy_at_any_step") {
+  // the corrected step conserves leapfrog's invariant across the contact's start and end, so
+  // only rounding is left (plain Verlet: 1e-3 of the energy and more, above); per-contact law
+  // (tracked) and batch kernel alike
+  for (const double safety : {0.05, 0.1, 0.15, 0.2, 0.25})
+    for (const bool track : {true, false}) {
+      const double dt = safety / 0.2 * default_step();
+      const double e2 = pair_error<2>(dt, true, track), e3 = pair_error<3>(dt, true, track);
+      MESSAGE("safety ", safety, std::string(track ? " (law)" : " (kernel)"), ": corrected pair energy error ", e2, " (2D) ", e3,
+              " (3D)");
+      CHECK(e2 < 1e-10);
+      CHECK(e3 < 1e-10);
+    }
+}
+
+TEST_CASE("with_the_edge_correction_a_small_pack_stays_below_1e-3_at_the_default_step") {
+  // issue 3: below 1e-3 at the default step (plain Verlet: above it, for the pair); what is left
+  // comes from the normal turning during a contact and from grains touching several at once,
+  // and shrinks at least as fast as dt^2
+  for (const int dim : {2, 3})
+    for (const bool track : {true, false}) {
+      const auto err = [dim, track](double dt, bool edges) {
+        return dim == 2 ? pack_error<2>(dt, edges, track) : pack_error<3>(dt, edges, track);
+      };
+      const double plain = err(default_step(), false), corrected = err(default_step(), true);
+      const double half = err(0.5 * default_step(), true);
+      MESSAGE("pack Dim=", dim, std::string(track ? " (law)" : " (kernel)"), " at the default step: plain ", plain, ", corrected ",
+              corrected, " (", half, " at half the step)");
+      CHECK(corrected < 1e-3);
+      CHECK(corrected < 0.1 * plain);
+      CHECK(half < 0.3 * corrected);  // order >= 1.74
+    }
 }
 
 TEST_CASE("energy_balance_closes_with_friction_damping_and_gravity") {

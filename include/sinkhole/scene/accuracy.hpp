@@ -41,9 +41,13 @@ inline const char* porosity_map_name(PorosityMapChoice m) {
 
 /// One preset: the knob values and the error bounds documented for them on the reference case (2D
 /// silo bed under water, benchmarks/accuracy_cost/reference_bed.hpp, 0.03 s window, relative to
-/// the reference setting of docs/accuracy-cost.md). Bound = 1.5 x the measured error + the chaos
-/// floor of the window (the same run from a 1 nm perturbed start: 1.3% sand, 0.81% water), rounded
-/// up; the sand errors of all three are at that floor, so they share the largest bound.
+/// the reference setting of docs/accuracy-cost.md). The window resolves the rates only to its
+/// chaos floor: 13 runs of the reference setting from starts 1-7 nm apart differ by 4.9% (sand)
+/// and 0.75% (water), one standard deviation of the difference of two runs
+/// (tests/accuracy/validation_chaos.cpp, 2026-12-22). A bound is 3 of those where the measured
+/// error is at that floor (all sand rates; balanced's and accurate's water), else 1.5 x the
+/// measured error + one (fast's water: 4.6%), rounded up. (Until 2026-12-22 the floor was one
+/// perturbed run, 1.3% and 0.81%, and the sand bound 4.5%: tighter than the noise.)
 struct AccuracyPreset {
   std::string_view name;
   double time_step_safety;             // dt = safety sqrt(m_min / k_max)
@@ -60,9 +64,9 @@ struct AccuracyPreset {
 inline const std::array<AccuracyPreset, 3>& accuracy_presets() {
   using units::si::seconds;
   static const std::array<AccuracyPreset, 3> presets{{
-      {"fast", 0.5, 1.0, 0.1, 3e-3 * seconds, PorosityMapChoice::exact, 1.0, 1e-6, 0.045, 0.052},
-      {"balanced", 0.2, 1.0, 0.1, 1e-3 * seconds, PorosityMapChoice::exact, 1.0, 1e-8, 0.045, 0.013},
-      {"accurate", 0.1, 1.0, 0.1, 3e-4 * seconds, PorosityMapChoice::exact, 1.0, 1e-10, 0.045, 0.013},
+      {"fast", 0.5, 1.0, 0.1, 3e-3 * seconds, PorosityMapChoice::exact, 1.0, 1e-6, 0.15, 0.08},
+      {"balanced", 0.2, 1.0, 0.1, 1e-3 * seconds, PorosityMapChoice::exact, 1.0, 1e-8, 0.15, 0.025},
+      {"accurate", 0.1, 1.0, 0.1, 3e-4 * seconds, PorosityMapChoice::exact, 1.0, 1e-10, 0.15, 0.025},
   }};
   return presets;
 }

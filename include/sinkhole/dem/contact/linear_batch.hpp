@@ -70,6 +70,7 @@ struct ContactBatch {
   alignas(64) double torque_i[spin_dim][capacity];
   alignas(64) double torque_j[spin_dim][capacity];
   alignas(64) double history[Dim][capacity];     // the updated tangential spring
+  alignas(64) double edge[capacity];             // 1: maybe on a contact's first or last step
 };
 
 namespace detail {
@@ -184,109 +185,155 @@ struct GatheredContacts {
   SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return IM[i(c)] + IM[j(c)]; }
 };
 
+namespace detail {
+struct LinearBatchTerms {
+  double kn, ks, mu, dt, kn_dt2;
+  DashpotTerms cn, ct;
+  bool clip;
+};
+
+// Contact c of the batch (the loop body of evaluate_linear_batch). With Edge the spring force
+// carries contact_edge_factor; without, it flags in batch.edge (and returns 1 for) a contact
+// that may be on an edge step, for the caller to evaluate again with Edge.
+template <bool SqrtMass, bool Edge, int Dim, class Inputs>
+SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP int linear_contact(const LinearBatchTerms& k, ContactBatch<Dim>& batch,
+                                                            const Inputs& in, std::uint32_t c) {
+  const double dt = k.dt;
+  double d[Dim];
+  for (int a = 0; a < Dim; ++a) d[a] = in.d(a, c);
+  double d2 = 0.0;
+  for (int a = 0; a < Dim; ++a) d2 += d[a] * d[a];
+  const double ri = in.ri(c), rj = in.rj(c);
+  const double imsum = in.imsum(c);
+  const bool moving = imsum != 0.0;  // two fixed grains exert nothing
+  const double dist = std::sqrt(d2);
+  const double inv_dist = 1.0 / (dist > 0.0 ? dist : 1.0);
+  double nv[Dim];
+  for (int a = 0; a < Dim; ++a) {
+    const double na = d[a] * inv_dist;
+    nv[a] = dist > 0.0 ? na : (a == 0 ? 1.0 : 0.0);
+  }
+  const double overlap = (ri + rj) - dist;
+  const double m_eff = 1.0 / (moving ? imsum : 1.0);
+  // relative velocity at the contact point: (v_i - v_j) - (r_i w_i + r_j w_j) x n
+  double vrel[Dim];
+  if constexpr (Dim == 3) {
+    const double sx = in.spin(0, c), sy = in.spin(1, c), sz = in.spin(2, c);
+    vrel[0] = in.dv(0, c) - (sy * nv[2] - sz * nv[1]);
+    vrel[1] = in.dv(1, c) - (sz * nv[0] - sx * nv[2]);
+    vrel[2] = in.dv(2, c) - (sx * nv[1] - sy * nv[0]);
+  } else {
+    const double s = in.spin(0, c);
+    vrel[0] = in.dv(0, c) - (-s * nv[1]);
+    vrel[1] = in.dv(1, c) - (s * nv[0]);
+  }
+  double vn = 0.0;
+  for (int a = 0; a < Dim; ++a) vn += vrel[a] * nv[a];
+  double vt[Dim];
+  for (int a = 0; a < Dim; ++a) vt[a] = vrel[a] - vn * nv[a];
+  const double sqm = SqrtMass ? std::sqrt(m_eff) : 0.0;
+  // normal: F_n = g kn delta - c_n vn (linear_normal.hpp; g = 1 but on a contact's first and
+  // last step, Edge)
+  double fs = k.kn * overlap;
+  if constexpr (Edge) fs *= contact_edge_factor(overlap, vn, dt, k.kn_dt2 * imsum);
+  // maybe on an edge step (a superset: the exit test allows g h2 <= 1/2)
+  const double step = vn < 0.0 ? -vn * dt : vn * dt;
+  const bool maybe_edge = !Edge && overlap < 2.0 * step;
+  if constexpr (!Edge) batch.edge[c] = maybe_edge ? 1.0 : 0.0;
+  double fd = -(k.cn.a * m_eff + k.cn.b * sqm) * vn;
+  fd = (k.clip && fs + fd < 0.0) ? -fs : fd;
+  const double fn = fs + fd;
+  // tangential: spring turned into the tangent plane, incremented, Coulomb-limited
+  // (tangential_slider.hpp)
+  const double cdt = k.ct.a * m_eff + k.ct.b * sqm;
+  double xi[Dim];
+  for (int a = 0; a < Dim; ++a) xi[a] = in.hist(a, c);
+  double old2 = 0.0, xn = 0.0;
+  for (int a = 0; a < Dim; ++a) {
+    old2 += xi[a] * xi[a];
+    xn += xi[a] * nv[a];
+  }
+  for (int a = 0; a < Dim; ++a) xi[a] -= xn * nv[a];
+  double new2 = 0.0;
+  for (int a = 0; a < Dim; ++a) new2 += xi[a] * xi[a];
+  const bool turn = new2 > 0.0 && new2 != old2;
+  const double scale = std::sqrt(old2 / (turn ? new2 : 1.0));
+  double ft[Dim];
+  double ft2 = 0.0;
+  for (int a = 0; a < Dim; ++a) {
+    const double turned = xi[a] * scale;
+    xi[a] = (turn ? turned : xi[a]) + vt[a] * k.dt;
+    ft[a] = -k.ks * xi[a] - cdt * vt[a];
+    ft2 += ft[a] * ft[a];
+  }
+  const double fmax = k.mu * (fn > 0.0 ? fn : 0.0);
+  const bool slide = ft2 > fmax * fmax;
+  const double shrink = fmax / std::sqrt(slide ? ft2 : 1.0);
+  for (int a = 0; a < Dim; ++a) {
+    const double limited = ft[a] * shrink;
+    ft[a] = slide ? limited : ft[a];
+    const double slipped = -(ft[a] + cdt * vt[a]) / k.ks;
+    xi[a] = slide ? slipped : xi[a];
+    batch.history[a][c] = moving ? xi[a] : in.hist(a, c);
+    const double fa = fn * nv[a] + ft[a];
+    batch.force[a][c] = moving ? fa : 0.0;
+  }
+  // torques of the tangential force: -r_i (n x F_t) on i, -r_j (n x F_t) on j
+  if constexpr (Dim == 3) {
+    const double tx = nv[1] * ft[2] - nv[2] * ft[1], ty = nv[2] * ft[0] - nv[0] * ft[2],
+                 tz = nv[0] * ft[1] - nv[1] * ft[0];
+    const double li = moving ? -ri : 0.0, lj = moving ? -rj : 0.0;
+    batch.torque_i[0][c] = li * tx;
+    batch.torque_i[1][c] = li * ty;
+    batch.torque_i[2][c] = li * tz;
+    batch.torque_j[0][c] = lj * tx;
+    batch.torque_j[1][c] = lj * ty;
+    batch.torque_j[2][c] = lj * tz;
+  } else {
+    const double tz = nv[0] * ft[1] - nv[1] * ft[0];
+    const double li = moving ? -ri : 0.0, lj = moving ? -rj : 0.0;
+    batch.torque_i[0][c] = li * tz;
+    batch.torque_j[0][c] = lj * tz;
+  }
+  return maybe_edge ? 1 : 0;
+}
+
+// The contacts flagged in batch.edge, again with the edge factor, one by one (kept scalar: a
+// masked SIMD loop would cost what computing the factor in every lane does).
+template <bool SqrtMass, int Dim, class Inputs>
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((optimize("no-trapping-math", "no-math-errno", "no-tree-vectorize")))
+#endif
+void linear_contact_edges(const LinearBatchTerms& k, ContactBatch<Dim>& batch, const Inputs& in) {
+  for (std::uint32_t c = 0; c < batch.count; ++c)
+    if (batch.edge[c] != 0.0) linear_contact<SqrtMass, true>(k, batch, in, c);
+}
+}  // namespace detail
+
 /// Evaluates the contacts of `batch`, whose inputs `in` provides (StagedContacts or
 /// GatheredContacts), into its force, torque and history rows. With SqrtMass, the dashpots use
-/// sqrt(m_eff) (a restitution setting).
+/// sqrt(m_eff) (a restitution setting). The SIMD loop keeps the plain spring; the few contacts
+/// on their first or last step (contact_edge_factor) are evaluated again one by one: computing
+/// the factor in every lane cost 7-9% of BM_Step<3>/10000/1 (docs/dem.md).
 template <bool SqrtMass, int Dim, class Inputs>
 SINKHOLE_DEM_KERNEL void evaluate_linear_batch(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
                                                ContactBatch<Dim>& batch, const Inputs& in, double dt) {
-  const double kn = law.normal.kn, ks = law.tangential.ks, mu = law.tangential.mu;
-  const detail::DashpotTerms cn(law.normal.damping, kn), ct(law.tangential.damping, ks);
-  const bool clip = law.normal.clip_tensile;
+  const double kn = law.normal.kn, ks = law.tangential.ks;
+  const detail::LinearBatchTerms k{kn,
+                                   ks,
+                                   law.tangential.mu,
+                                   dt,
+                                   kn * dt * dt,
+                                   detail::DashpotTerms(law.normal.damping, kn),
+                                   detail::DashpotTerms(law.tangential.damping, ks),
+                                   law.normal.clip_tensile};
   const std::uint32_t n = batch.count;
-  SINKHOLE_DEM_OMP_SIMD
-  for (std::uint32_t c = 0; c < n; ++c) {
-    double d[Dim];
-    for (int a = 0; a < Dim; ++a) d[a] = in.d(a, c);
-    double d2 = 0.0;
-    for (int a = 0; a < Dim; ++a) d2 += d[a] * d[a];
-    const double ri = in.ri(c), rj = in.rj(c);
-    const double imsum = in.imsum(c);
-    const bool moving = imsum != 0.0;  // two fixed grains exert nothing
-    const double dist = std::sqrt(d2);
-    const double inv_dist = 1.0 / (dist > 0.0 ? dist : 1.0);
-    double nv[Dim];
-    for (int a = 0; a < Dim; ++a) {
-      const double na = d[a] * inv_dist;
-      nv[a] = dist > 0.0 ? na : (a == 0 ? 1.0 : 0.0);
-    }
-    const double overlap = (ri + rj) - dist;
-    const double m_eff = 1.0 / (moving ? imsum : 1.0);
-    // relative velocity at the contact point: (v_i - v_j) - (r_i w_i + r_j w_j) x n
-    double vrel[Dim];
-    if constexpr (Dim == 3) {
-      const double sx = in.spin(0, c), sy = in.spin(1, c), sz = in.spin(2, c);
-      vrel[0] = in.dv(0, c) - (sy * nv[2] - sz * nv[1]);
-      vrel[1] = in.dv(1, c) - (sz * nv[0] - sx * nv[2]);
-      vrel[2] = in.dv(2, c) - (sx * nv[1] - sy * nv[0]);
-    } else {
-      const double s = in.spin(0, c);
-      vrel[0] = in.dv(0, c) - (-s * nv[1]);
-      vrel[1] = in.dv(1, c) - (s * nv[0]);
-    }
-    double vn = 0.0;
-    for (int a = 0; a < Dim; ++a) vn += vrel[a] * nv[a];
-    double vt[Dim];
-    for (int a = 0; a < Dim; ++a) vt[a] = vrel[a] - vn * nv[a];
-    const double sqm = SqrtMass ? std::sqrt(m_eff) : 0.0;
-    // normal: F_n = kn delta - c_n vn (linear_normal.hpp)
-    const double fs = kn * overlap;
-    double fd = -(cn.a * m_eff + cn.b * sqm) * vn;
-    fd = (clip && fs + fd < 0.0) ? -fs : fd;
-    const double fn = fs + fd;
-    // tangential: spring turned into the tangent plane, incremented, Coulomb-limited
-    // (tangential_slider.hpp)
-    const double cdt = ct.a * m_eff + ct.b * sqm;
-    double xi[Dim];
-    for (int a = 0; a < Dim; ++a) xi[a] = in.hist(a, c);
-    double old2 = 0.0, xn = 0.0;
-    for (int a = 0; a < Dim; ++a) {
-      old2 += xi[a] * xi[a];
-      xn += xi[a] * nv[a];
-    }
-    for (int a = 0; a < Dim; ++a) xi[a] -= xn * nv[a];
-    double new2 = 0.0;
-    for (int a = 0; a < Dim; ++a) new2 += xi[a] * xi[a];
-    const bool turn = new2 > 0.0 && new2 != old2;
-    const double scale = std::sqrt(old2 / (turn ? new2 : 1.0));
-    double ft[Dim];
-    double ft2 = 0.0;
-    for (int a = 0; a < Dim; ++a) {
-      const double turned = xi[a] * scale;
-      xi[a] = (turn ? turned : xi[a]) + vt[a] * dt;
-      ft[a] = -ks * xi[a] - cdt * vt[a];
-      ft2 += ft[a] * ft[a];
-    }
-    const double fmax = mu * (fn > 0.0 ? fn : 0.0);
-    const bool slide = ft2 > fmax * fmax;
-    const double shrink = fmax / std::sqrt(slide ? ft2 : 1.0);
-    for (int a = 0; a < Dim; ++a) {
-      const double limited = ft[a] * shrink;
-      ft[a] = slide ? limited : ft[a];
-      const double slipped = -(ft[a] + cdt * vt[a]) / ks;
-      xi[a] = slide ? slipped : xi[a];
-      batch.history[a][c] = moving ? xi[a] : in.hist(a, c);
-      const double fa = fn * nv[a] + ft[a];
-      batch.force[a][c] = moving ? fa : 0.0;
-    }
-    // torques of the tangential force: -r_i (n x F_t) on i, -r_j (n x F_t) on j
-    if constexpr (Dim == 3) {
-      const double tx = nv[1] * ft[2] - nv[2] * ft[1], ty = nv[2] * ft[0] - nv[0] * ft[2],
-                   tz = nv[0] * ft[1] - nv[1] * ft[0];
-      const double li = moving ? -ri : 0.0, lj = moving ? -rj : 0.0;
-      batch.torque_i[0][c] = li * tx;
-      batch.torque_i[1][c] = li * ty;
-      batch.torque_i[2][c] = li * tz;
-      batch.torque_j[0][c] = lj * tx;
-      batch.torque_j[1][c] = lj * ty;
-      batch.torque_j[2][c] = lj * tz;
-    } else {
-      const double tz = nv[0] * ft[1] - nv[1] * ft[0];
-      const double li = moving ? -ri : 0.0, lj = moving ? -rj : 0.0;
-      batch.torque_i[0][c] = li * tz;
-      batch.torque_j[0][c] = lj * tz;
-    }
-  }
+  int edges = 0;
+#if defined(_OPENMP)
+#pragma omp simd reduction(+ : edges)
+#endif
+  for (std::uint32_t c = 0; c < n; ++c) edges += detail::linear_contact<SqrtMass, false>(k, batch, in, c);
+  if (edges > 0 && law.normal.edge_correction) detail::linear_contact_edges<SqrtMass>(k, batch, in);
 }
 
 }  // namespace sinkhole::dem
