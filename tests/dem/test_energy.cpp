@@ -172,8 +172,9 @@ TEST_CASE("plain_verlet_pair_energy_error_at_the_default_step") {
 TEST_CASE("with_the_edge_correction_a_head_on_pair_keeps_its_energy_at_any_step") {
   // the corrected step conserves leapfrog's invariant across the contact's start and end, so
   // only rounding is left (plain Verlet: 1e-3 of the energy and more, above); per-contact law
-  // (tracked) and batch kernel alike
-  for (const double safety : {0.05, 0.1, 0.15, 0.2, 0.25})
+  // (tracked) and batch kernel alike, up to steps (safety 0.7: kn dt^2 / m* = 0.98) where the
+  // kernel's flag for a possible last step must reach far into the contact
+  for (const double safety : {0.05, 0.1, 0.15, 0.2, 0.25, 0.5, 0.7})
     for (const bool track : {true, false}) {
       const double dt = safety / 0.2 * default_step();
       const double e2 = pair_error<2>(dt, true, track), e3 = pair_error<3>(dt, true, track);

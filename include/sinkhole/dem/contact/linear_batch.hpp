@@ -235,10 +235,12 @@ SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP int linear_contact(const LinearBatchTerm
   // normal: F_n = g kn delta - c_n vn (linear_normal.hpp; g = 1 but on a contact's first and
   // last step, Edge)
   double fs = k.kn * overlap;
-  if constexpr (Edge) fs *= contact_edge_factor(overlap, vn, dt, k.kn_dt2 * imsum);
-  // maybe on an edge step (a superset: the exit test allows g h2 <= 1/2)
+  const double h2 = k.kn_dt2 * imsum;
+  if constexpr (Edge) fs *= contact_edge_factor(overlap, vn, dt, h2);
+  // maybe on an edge step: overlap < step at the start; at the end the factor's test holds
+  // only for overlap (1 - h2) < step (its g < 1 there), so that is a superset of both
   const double step = vn < 0.0 ? -vn * dt : vn * dt;
-  const bool maybe_edge = !Edge && overlap < 2.0 * step;
+  const bool maybe_edge = !Edge && overlap * (1.0 - h2) < step;
   if constexpr (!Edge) batch.edge[c] = maybe_edge ? 1.0 : 0.0;
   double fd = -(k.cn.a * m_eff + k.cn.b * sqm) * vn;
   fd = (k.clip && fs + fd < 0.0) ? -fs : fd;

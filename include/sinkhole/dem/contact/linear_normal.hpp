@@ -22,8 +22,9 @@ namespace sinkhole::dem {
 /// normal velocity of that drift; end: s = delta / (vn dt), the next drift leaving the contact),
 /// h2 = kn dt^2 / m* and a = s h2 / 2, c = (1 + s) / 2,
 ///   start: a g^2 - (1 + a) g + c = 0,   end: a g^2 + g - c = 0,
-/// i.e. g = 2c / ((1 + a) + sqrt((1 + a)^2 - 4ac)) and g = 2c / (1 + sqrt(1 + 4ac)); g -> 1 as
-/// s -> 1 (a step wholly in contact), so the force stays continuous. A head-on pair then keeps
+/// i.e. g = 2c / ((1 + a) + sqrt((1 + a)^2 - 4ac)) and g = 2c / (1 + sqrt(1 + 4ac)); g = 1 where
+/// a step stops being an edge step (start: s = 1; end: s (1 - g h2) = 1, the next drift just
+/// leaving), so the force stays continuous. A head-on pair then keeps
 /// its energy to rounding at any step (tests/dem/test_energy.cpp); the law is unchanged as
 /// dt -> 0. Our derivation, not the thesis's (PFC and the peers use plain Verlet); docs/dem.md.
 /// Branch-free (selects), for the batch kernel; returns 1 when vn = 0 or the step is inside.
