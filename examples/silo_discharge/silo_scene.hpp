@@ -244,9 +244,11 @@ struct BeverlooFit {
 };
 
 /// Fits log W = log C' + beta log(D - k d) with C', beta by least squares for each k on a fine
-/// grid in [0, k_max) (k_max < min D / d), keeping the k of the smallest residual.
+/// grid in [0, k_max) (k_max < min D / d), keeping the k of the smallest residual. With
+/// `fixed_beta` > 0 the exponent is held there and C', k are fitted (Beverloo's C is defined
+/// for beta = 2.5: with beta free, C' and k trade off against it).
 inline BeverlooFit fit_beverloo(const std::vector<double>& D, const std::vector<double>& W, double d,
-                                double k_max = 3.0) {
+                                double k_max = 3.0, double fixed_beta = 0.0) {
   require(D.size() == W.size() && D.size() >= 3, "fit_beverloo: need at least three (opening, rate) pairs");
   for (std::size_t i = 0; i < D.size(); ++i)
     require(D[i] > 0.0 && W[i] > 0.0, "fit_beverloo: openings and rates must be positive");
@@ -264,7 +266,7 @@ inline BeverlooFit fit_beverloo(const std::vector<double>& D, const std::vector<
       y[i] = std::log(W[i]);
       sx += x[i]; sy += y[i]; sxx += x[i] * x[i]; sxy += x[i] * y[i];
     }
-    const double beta = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    const double beta = fixed_beta > 0.0 ? fixed_beta : (n * sxy - sx * sy) / (n * sxx - sx * sx);
     const double a = (sy - beta * sx) / n;
     double e = 0.0;
     for (std::size_t i = 0; i < D.size(); ++i) e += (y[i] - a - beta * x[i]) * (y[i] - a - beta * x[i]);

@@ -31,6 +31,12 @@ TEST_CASE("beverloo_fit_recovers_exponent_k_and_prefactor_of_exact_rates") {
     CHECK(f.beta == doctest::Approx(beta).epsilon(0.01));
     CHECK(f.k == doctest::Approx(1.4).epsilon(0.01));
     CHECK(f.C == doctest::Approx(0.7).epsilon(0.05));
+    const BeverlooFit held = fit_beverloo(D, W, d, 3.0, beta);  // the exponent held at the true one
+    CHECK(held.beta == beta);
+    CHECK(held.k == doctest::Approx(1.4).epsilon(0.01));
+    CHECK(held.C == doctest::Approx(0.7).epsilon(0.05));
+    const BeverlooFit off = fit_beverloo(D, W, d, 3.0, beta + 0.5);  // held wrong: a worse fit
+    CHECK(off.rms > 10.0 * f.rms + 1e-6);
   }
   CHECK_THROWS_AS(fit_beverloo({1e-2, 2e-2}, {1.0, 2.0}, d), Error);
   CHECK_THROWS_AS(fit_beverloo({1e-2, 2e-2, 3e-2}, {1.0, -2.0, 3.0}, d), Error);

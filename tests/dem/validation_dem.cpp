@@ -21,6 +21,9 @@ using namespace sinkhole;
 using namespace sinkhole::validation;
 
 namespace {
+// The free fit (exponent, k, C' all fitted), and in C_beverloo the dimensionless C of the fit
+// with the exponent held at Beverloo's (2.5 in 3D, 1.5 in 2D), the one Nedderman's 0.55-0.65
+// refers to.
 template <int Dim>
 BeverlooFit sweep(const SiloSetup& base, const std::vector<double>& openings, double& C_beverloo) {
   SiloSetup s = base;
@@ -38,9 +41,12 @@ BeverlooFit sweep(const SiloSetup& base, const std::vector<double>& openings, do
   }
   REQUIRE(D.size() >= 4);
   const BeverlooFit f = fit_beverloo(D, W, s.d);
-  C_beverloo = f.C / (bed.bulk_density * std::sqrt(constants::gravity) * (Dim == 2 ? s.d : 1.0));
+  const BeverlooFit held = fit_beverloo(D, W, s.d, 3.0, Dim == 3 ? 2.5 : 1.5);
+  const double scale = bed.bulk_density * std::sqrt(constants::gravity) * (Dim == 2 ? s.d : 1.0);
+  C_beverloo = held.C / scale;
   MESSAGE(Dim << "D silo (" << bed.system.size() << " grains):" << log.str() << " fit exponent " << f.beta
-               << ", k " << f.k << ", C " << C_beverloo << ", rms log residual " << f.rms);
+               << ", k " << f.k << ", C " << f.C / scale << ", rms log residual " << f.rms << "; exponent held at "
+               << held.beta << ": k " << held.k << ", C " << C_beverloo << ", rms " << held.rms);
   return f;
 }
 
@@ -95,16 +101,18 @@ TEST_CASE("validation_silo_2d_slot_beverloo_exponent") {
 
 TEST_CASE("validation_silo_3d_orifice_beverloo_exponent") {
   SiloSetup s;
-  // openings beyond the intermittent regime (D/d <= 6 with mu = 0.5 flows in bursts), in a box
-  // at least 2 D wide, filled so that the fill stays above D until the window closes
+  // openings from D/d = 6 (D/d = 5 with mu = 0.5 flows in bursts), in a box at least 2 D wide,
+  // filled so that the fill stays above D until the window closes. Over D/d = 8-14 alone the
+  // free fit's exponent and k trade off: at 1.5% rate scatter it lands in 2.5 +/- 0.25 in 64% of
+  // draws, with D/d = 6 added in 99% (docs/silo.md, "The 3D fit is fragile")
   s.width = 30.0;
   s.height = 24.0;
   s.duration = 0.35;
   s.window_fraction = 0.35;
   double C = 0.0;
-  const BeverlooFit f = sweep<3>(s, {8.0, 10.0, 12.0, 14.0}, C);
+  const BeverlooFit f = sweep<3>(s, {6.0, 8.0, 10.0, 12.0, 14.0}, C);
   CHECK(f.beta == doctest::Approx(2.5).epsilon(0.25 / 2.5));
-  CHECK(C > 0.4);  // Nedderman's 0.55-0.65, with a margin for the free k
+  CHECK(C > 0.4);  // Nedderman's 0.55-0.65 (the exponent held at 2.5), with a margin for the free k
   CHECK(C < 0.8);
 }
 

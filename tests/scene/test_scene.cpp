@@ -72,6 +72,16 @@ TEST_CASE("a dry scene type holds no Darcy state") {
   CHECK(sizeof(Dry2::States) < 64);
 }
 
+TEST_CASE("contact_edge_correction_is_on_by_default_and_the_scene_key_turns_it_off") {
+  const Dry2 on(config(small_scene, "[\"gravity\", \"walls\"]"));
+  CHECK(on.system().law().normal.edge_correction);
+  std::string text = small_scene;
+  text.replace(text.find("[contact]\n"), 10, "[contact]\nedge_correction = false\n");
+  const Dry2 off(config(text, "[\"gravity\", \"walls\"]"));
+  CHECK_FALSE(off.system().law().normal.edge_correction);
+  CHECK_FALSE(off.system().wall_law().normal.edge_correction);
+}
+
 TEST_CASE("scene_schema_rejects_a_defect_wider_than_the_box") {
   std::string t = small_scene;
   t.replace(t.find("size = \"8 mm\""), 13, "size = \"30 mm\"");

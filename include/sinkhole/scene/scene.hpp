@@ -308,6 +308,7 @@ private:
     law.normal.kn = cfg_.si("contact.normal_stiffness");
     law.tangential.ks = cfg_.si("contact.shear_stiffness");
     law.tangential.mu = cfg_.number("contact.friction");
+    law.normal.edge_correction = cfg_.flag("contact.edge_correction");
     dem::SystemSettings s;
     const double skin = cfg_.si("contact.skin");
     s.skin = skin > 0.0 ? skin : 0.1 * geo_.diameter;

@@ -78,6 +78,7 @@ inline Schema scene_schema() {
   s.push_back(number_key("contact.local_damping", "0.1", "PFC local damping alpha (Table 5.1)", 0, 1, true, false));
   s.push_back(number_key("contact.time_step_safety", "0.2", "dt = safety sqrt(m_min / k_max) (preset)", 0, 1, false, true));
   s.push_back(quantity_key("contact.skin", dims::length, "0 m", "Verlet skin; 0 = 0.1 d (preset)", 0, inf));
+  s.push_back(bool_key("contact.edge_correction", "true", "remove velocity Verlet's energy error on a contact's first and last step (docs/dem.md); false: plain Verlet as PFC and the peers, up to 11% faster on rattling beds"));
   // ---- pipe ----
   s.push_back(quantity_key("pipe.radius", dims::length, "0 m", "outer radius of a pipe across the box, centred on x; 0 = no pipe", 0, inf));
   s.push_back(quantity_key("pipe.centre_height", dims::length, "0 m", "height of the pipe's axis above the floor (0: a semicircular pipe on the floor)", 0, inf));
