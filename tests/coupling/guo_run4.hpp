@@ -54,6 +54,10 @@ struct Params {
   coupling::PorosityMethod porosity = coupling::PorosityMethod::exact;  // the grains -> cells map
   double tolerance = 1e-10;   // Darcy solve, relative residual
   double forchheimer = 0.0;   // Ergun's c_E of the non-Darcy law (darcy/forchheimer.hpp); 0 = Darcy's law
+  // The thesis's integrator (PFC's plain velocity Verlet), as the built-in scene file: the
+  // contact-edge correction (docs/dem.md) made the 0.05 s cost run 28% slower (77 s against
+  // 60 s at 3e7 N/m, safety 0.5, two threads) and is about undamped energy, not this flow.
+  bool edge_correction = false;
 };
 
 /// The committed start state (decompressed through gzip).
@@ -85,6 +89,7 @@ public:
     const auto data = read_start_state(path);
     auto law = dem::table_5_1_law<3>();
     law.normal.kn = law.tangential.ks = P.stiffness;
+    law.normal.edge_correction = P.edge_correction;
     dem::SystemSettings ss;
     ss.threads = P.threads;
     ss.local_damping = 0.1;
