@@ -188,7 +188,7 @@ TEST_CASE("with_the_edge_correction_a_head_on_pair_keeps_its_energy_at_any_step"
 TEST_CASE("with_the_edge_correction_a_small_pack_stays_below_1e-3_at_the_default_step") {
   // issue 3: below 1e-3 at the default step (plain Verlet: above it, for the pair); what is left
   // comes from the normal turning during a contact and from grains touching several at once,
-  // and shrinks at least as fast as dt^2
+  // and shrinks with the step (measured: order about 4; asked: half the step < 0.3 x)
   for (const int dim : {2, 3})
     for (const bool track : {true, false}) {
       const auto err = [dim, track](double dt, bool edges) {
