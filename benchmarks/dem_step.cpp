@@ -3,7 +3,8 @@
 // sides), and the neighbour rebuild. Args: N, OpenMP threads. Counters: particle_steps_per_s (wall clock),
 // particle_steps_per_cpu_s (per CPU second of the whole process, all threads: on a loaded
 // machine the wall figure measures the load, this one the code), bytes_per_grain (grain +
-// neighbour + contact storage / N).
+// neighbour + contact storage / N), contact_change (the contact count's relative change over the
+// timed steps).
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -24,9 +25,10 @@ template <int Dim, bool Wedge = false>
 static void BM_Step(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  auto sys = bench::settled_packing<Dim>(n, threads, 400, Wedge);
+  auto sys = bench::settled_packing<Dim>(n, threads, Wedge);
   dem::Gravity<Dim> g;
   const std::size_t builds0 = sys.neighbor_list().build_count();
+  const auto contacts0 = static_cast<double>(sys.contact_count());
   const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
     sys.step(g);
@@ -38,6 +40,8 @@ static void BM_Step(benchmark::State& state) {
       static_cast<double>(n) * static_cast<double>(state.iterations()) / cpu;
   state.counters["bytes_per_grain"] = sys.bytes_per_grain();
   state.counters["contacts_per_grain"] = static_cast<double>(sys.contact_count()) / static_cast<double>(n);
+  // relative change of the contact count over the timed steps: ~0 for a settled state
+  state.counters["contact_change"] = static_cast<double>(sys.contact_count()) / contacts0 - 1.0;
   state.counters["pairs_per_grain"] =
       static_cast<double>(sys.neighbor_list().pair_count()) / static_cast<double>(n);
   state.counters["rebuilds"] = static_cast<double>(sys.neighbor_list().build_count() - builds0);
@@ -54,7 +58,7 @@ template <int Dim>
 static void BM_Rebuild(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  auto sys = bench::settled_packing<Dim>(n, threads, 50);
+  auto sys = bench::settled_packing<Dim>(n, threads);
   const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
     sys.rebuild();

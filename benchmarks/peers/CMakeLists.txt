@@ -16,3 +16,7 @@ if(SINKHOLE_BUILD_TESTS)
     set_tests_properties(peers_sinkhole_s1_tiny_matches_lammps PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 endif()
+
+# make_s5: writes S5's start state (bench_dem's settled 10,000-grain lattice) as a LAMMPS data file.
+add_executable(make_s5 make_s5.cpp)
+target_link_libraries(make_s5 PRIVATE sinkhole::sinkhole sinkhole_project_options)

@@ -15,6 +15,7 @@
 #include <toml.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -39,7 +40,7 @@ struct Scene {
   int dimension = 3;
   long steps = 0;
   double dt = 0;
-  std::string walls;  // "box" or "hopper"
+  std::string walls;  // "box", "hopper" or "floor" (periodic sides)
   double kn = 0, kt = 0, mu = 0, gamma = 0, skin = 0, g = 0;
   double orifice_side = 0;
   long sample_every = 0;
@@ -65,7 +66,8 @@ Scene read_scene(const std::string& path) {
   s.steps = toml::find<long>(root, "steps");
   s.dt = quantity(root, "time_step", ut::time_dim, path);
   s.walls = toml::find<std::string>(root, "walls");
-  require(s.walls == "box" || s.walls == "hopper", path + ": walls must be \"box\" or \"hopper\"");
+  require(s.walls == "box" || s.walls == "hopper" || s.walls == "floor",
+          path + ": walls must be \"box\", \"hopper\" or \"floor\"");
   const auto& c = toml::find(root, "contact");
   const ut::Dimension stiffness{{0, 1, -2, 0}};  // N/m = kg s^-2
   const ut::Dimension rate{{0, 0, -1, 0}};
@@ -134,7 +136,17 @@ int run(const Scene& s, const Options& o) {
   settings.local_damping = 0.0;
   settings.integrator = dem::Integrator::velocity_verlet;
   settings.threads = o.threads;
-  dem::System<Dim> sys(law, law, dem::Domain<Dim>::open(), settings);
+  // "floor": periodic along the horizontal axes over the data box (as `boundary p p f`)
+  const bool periodic_sides = s.walls == "floor";
+  const double hi[3] = {data.xhi, data.yhi, data.zhi};
+  VecD box_hi;
+  for (int k = 0; k < Dim; ++k) box_hi[k] = hi[k];
+  std::array<bool, Dim> periodic{};
+  for (int k = 0; k < Dim - 1; ++k) periodic[k] = periodic_sides;
+  if (periodic_sides)
+    require(data.xlo == 0.0 && data.ylo == 0.0 && data.zlo == 0.0, o.data + ": a floor scene needs the box to start at 0");
+  dem::System<Dim> sys(law, law, periodic_sides ? dem::Domain<Dim>::box(VecD::Zero(), box_hi, periodic) : dem::Domain<Dim>::open(),
+                       settings);
 
   sys.particles().reserve(data.size());
   for (std::size_t i = 0; i < data.size(); ++i) {
@@ -152,15 +164,15 @@ int run(const Scene& s, const Options& o) {
     else spin = data.wz[i];
   }
 
-  // Walls as in the peers' scripts: side planes at 0 and the data box's upper bound, floor at 0.
-  const double hi[3] = {data.xhi, data.yhi, data.zhi};
-  for (int k = 0; k < Dim - 1; ++k) {
+  // Walls as in the peers' scripts: side planes at 0 and the data box's upper bound (not with
+  // periodic sides), floor at 0.
+  for (int k = 0; k < Dim - 1 && !periodic_sides; ++k) {
     sys.add_wall(dem::Wall<Dim>::plane(VecD::Zero(), VecD::Unit(k)));
     VecD p = VecD::Zero();
     p[k] = hi[k];
     sys.add_wall(dem::Wall<Dim>::plane(p, -VecD::Unit(k)));
   }
-  if (s.walls == "box") {
+  if (s.walls == "box" || periodic_sides) {
     sys.add_wall(dem::Wall<Dim>::plane(VecD::Zero(), VecD::Unit(up)));
   } else {
     if constexpr (Dim == 3) {
