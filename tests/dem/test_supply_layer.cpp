@@ -1,5 +1,6 @@
 // SupplyLayer (Fig. 5.2): lost grains re-inserted into the top box without overlap; a grain that
-// finds no room waits retry_steps steps before the box is tried again.
+// finds no room waits retry_steps steps before the box is tried again; with an interval, the
+// grains lost over each interval go in together at its end.
 #include <doctest/doctest.h>
 
 #include <cstddef>
@@ -16,13 +17,15 @@ struct NoWall {
   double gap(const Vec<2>&, Vec<2>&) const { return 1.0; }
 };
 
-// The part of a System the supply layer uses: grains, the erosion log, the step counter.
+// The part of a System the supply layer uses: grains, the erosion log, the step counter, the time.
 struct Bed {
   dem::Particles<2> p;
   std::vector<dem::ErosionEvent<2>> log;
   std::vector<NoWall> no_walls;
   std::size_t steps = 0;
+  double t = 0.0;
   const dem::Particles<2>& particles() const { return p; }
+  double time() const { return t; }
   const std::vector<dem::ErosionEvent<2>>& erosion_log() const { return log; }
   const std::vector<NoWall>& walls() const { return no_walls; }
   std::size_t step_count() const { return steps; }
@@ -90,4 +93,42 @@ TEST_CASE("a_grain_that_found_no_room_waits_retry_steps_before_the_box_is_tried_
   CHECK(supply.pending() == 0);
   CHECK(bed.p.size() == 2);
   CHECK(bed.p.tag[1] == dem::GrainTag::supplied);
+}
+
+TEST_CASE("with_an_interval_the_grains_lost_over_it_go_in_together_at_its_end") {
+  // interval 10 ms: a grain lost at 3 ms waits until 10 ms; two lost at 11 and 18 ms go in
+  // together at 20 ms, not before
+  Bed bed;
+  dem::SupplySettings<2> set;
+  set.lo = Vec<2>(0, 0);
+  set.hi = Vec<2>(20 * grain_r, 4 * grain_r);
+  set.interval = 0.01;
+  dem::SupplyLayer<2> supply(set);
+  supply.start(bed);
+  auto step_to = [&](double t) {
+    bed.t = t;
+    ++bed.steps;
+    supply.post_step(bed);
+  };
+  step_to(0.003);
+  bed.lose(grain_r, grain_rho);
+  step_to(0.004);
+  CHECK(supply.pending() == 1);
+  step_to(0.0099);
+  CHECK(supply.pending() == 1);
+  step_to(0.0101);
+  CHECK(supply.pending() == 0);
+  CHECK(bed.p.size() == 1);
+  bed.lose(grain_r, grain_rho);
+  step_to(0.011);
+  bed.lose(grain_r, grain_rho);
+  step_to(0.018);
+  step_to(0.0199);
+  CHECK(supply.pending() == 2);
+  step_to(0.0201);
+  CHECK(supply.pending() == 0);
+  CHECK(bed.p.size() == 3);
+  dem::SupplySettings<2> bad = set;
+  bad.interval = -1.0;
+  CHECK_THROWS_WITH_AS(dem::SupplyLayer<2>{bad}, doctest::Contains("interval"), Error);
 }

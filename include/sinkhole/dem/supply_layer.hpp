@@ -5,7 +5,8 @@
 // tags let a snapshot show original vs supplied grains (the thesis's yellow / blue figures).
 //
 // The thesis replaces the whole top layer by an integral supply layer every 10,000 steps; here
-// each lost grain is re-inserted individually (optionally batched every `every_steps` steps) into
+// each lost grain is re-inserted individually (optionally batched every `every_steps` steps, or
+// every `interval` seconds of simulated time, the thesis's procedure in time) into
 // the insertion box [lo, hi] (the top of the model), at the first candidate point of a fixed
 // Halton sequence (bases 2, 3, 5) where it overlaps no grain and no wall by more than
 // `max_overlap` * radius (default 0: no overlap; in a wedge domain its images across the sides
@@ -41,6 +42,7 @@ struct SupplySettings {
   double max_overlap = 0.0;        // allowed overlap as a fraction of the radius
   int attempts = 2000;             // candidates tried per grain per step
   std::size_t every_steps = 1;     // insert every N steps (1: at once)
+  double interval = 0.0;           // or: insert the grains lost over each `interval` seconds at once (0: off)
   std::size_t retry_steps = 50;    // after a grain found no free point, wait this many steps
   Vec<Dim> initial_velocity = Vec<Dim>::Zero();
   bool enabled = true;
@@ -51,6 +53,7 @@ struct SupplySettings {
     require(max_overlap >= 0.0 && max_overlap < 1.0, "SupplyLayer: max_overlap must be in [0, 1)");
     require(attempts >= 1, "SupplyLayer: attempts must be >= 1");
     require(every_steps >= 1, "SupplyLayer: every_steps must be >= 1");
+    require(interval >= 0.0 && std::isfinite(interval), "SupplyLayer: interval must be finite and >= 0 s");
     require(retry_steps >= 1, "SupplyLayer: retry_steps must be >= 1");
   }
 };
@@ -104,12 +107,17 @@ public:
     }
     const auto& log = s.erosion_log();
     for (std::size_t k = log_seen_; k < log.size(); ++k) {
+      if (pending_.empty()) first_lost_ = s.time();
       pending_.push_back({log[k].radius, log[k].mass / log[k].volume});
       ledger_.eroded += 1;
       ledger_.eroded_volume += log[k].volume;
     }
     log_seen_ = log.size();
     if (!s_.enabled || pending_.empty() || (s.step_count() % s_.every_steps) != 0 || s.step_count() < retry_at_) return;
+    if (s_.interval > 0.0) {  // the grains lost in [k, k + 1) intervals go in at (k + 1) intervals
+      const double due = (std::floor(first_lost_ / s_.interval) + 1.0) * s_.interval;
+      if (s.time() < due) return;
+    }
     Obstacles near(s, s_, pending_);
     std::vector<Lost> waiting;
     for (const auto& g : pending_) {
@@ -148,6 +156,7 @@ private:
   std::size_t log_seen_ = 0;
   std::size_t halton_ = 1;  // next Halton index (persists: successive grains try new points)
   std::size_t retry_at_ = 0;  // no insertion before this step (after a grain found no room)
+  double first_lost_ = 0.0;   // when the oldest pending grain was lost (interval mode)
   std::vector<Lost> pending_;
   GrainLedger ledger_;
 

@@ -545,7 +545,11 @@ struct Supply {
       Vec<Dim> lo = g.lo, hi = g.hi;
       lo[Dim - 1] = ctx.surface;
       hi[Dim - 1] = std::min(g.hi[Dim - 1], ctx.surface + t);
-      layer.emplace(lo, hi);
+      dem::SupplySettings<Dim> set;
+      set.lo = lo;
+      set.hi = hi;
+      set.interval = ctx.config.si("supply.interval");
+      layer.emplace(set);
       layer->start(ctx.system);
     }
     template <class S>
