@@ -82,6 +82,13 @@ TEST_CASE("contact_edge_correction_is_on_by_default_and_the_scene_key_turns_it_o
   CHECK_FALSE(off.system().wall_law().normal.edge_correction);
 }
 
+TEST_CASE("supply_interval_reaches_the_supply_layer_and_defaults_to_each_grain_at_once") {
+  const Wet2 each(config(small_scene));
+  CHECK(each.effect<scene::Supply>().layer->settings().interval == 0.0);
+  const Wet2 batched(config(std::string(small_scene) + "[supply]\ninterval = \"10 ms\"\n"));
+  CHECK(batched.effect<scene::Supply>().layer->settings().interval == doctest::Approx(0.01).epsilon(1e-12));
+}
+
 TEST_CASE("scene_schema_rejects_a_defect_wider_than_the_box") {
   std::string t = small_scene;
   t.replace(t.find("size = \"8 mm\""), 13, "size = \"30 mm\"");
