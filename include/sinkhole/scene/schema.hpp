@@ -114,7 +114,7 @@ inline Schema scene_schema() {
   s.push_back(number_key("darcy.forchheimer_constant", "1.75", "Ergun's inertial constant c_E in b = c_E (1 - n) / (g n^3 d) (darcy.flow_law = \"forchheimer\")", 0, 10, false));
   // ---- supply ----
   s.push_back(quantity_key("supply.thickness", dims::length, "0 m", "insertion box above the sand surface; 0 = 4 d", 0, inf));
-  s.push_back(quantity_key("supply.interval", dims::time, "0 s", "the grains lost over each interval go back in at its end, at once (the thesis replaces its top layer every 10,000 steps, Sec. 5.3); 0 = each grain at once", 0, inf));
+  s.push_back(quantity_key("supply.interval", dims::time, "0 s", "the grains lost over each interval go back in at its end, at once (the thesis replaces its top layer every 10,000 steps, Sec. 5.3); 0 = each grain at once. A checkpoint waits until no lost grain is pending, so with an interval it is taken just after a batch went in", 0, inf));
   // ---- run ----
   s.push_back(quantity_key("run.duration", dims::time, "", "simulated time (sinkhole-run --until overrides)", 0, inf, false));
   s.push_back(quantity_key("run.window_start", dims::time, "-1 s", "averaging window start; < 0 = automatic (second half of the run)"));
