@@ -96,7 +96,7 @@ TEST_CASE("a_grain_that_found_no_room_waits_retry_steps_before_the_box_is_tried_
 }
 
 TEST_CASE("with_an_interval_the_grains_lost_over_it_go_in_together_at_its_end") {
-  // interval 10 ms: a grain lost at 3 ms waits until 10 ms; two lost at 11 and 18 ms go in
+  // interval 10 ms: a grain lost between 3 and 4 ms waits until 10 ms; two lost by 11 and 18 ms go in
   // together at 20 ms, not before
   Bed bed;
   dem::SupplySettings<2> set;
