@@ -157,7 +157,72 @@ void check_all_damping_modes() {
   }
 }
 
+// System's sort stages a batch's inputs pair by pair (put_separation, put_rest) where most
+// listed pairs touch, and StagedContacts::stage does it after the sort elsewhere; a slab may
+// switch from step to step, so the two must give the same bits.
+template <int Dim>
+void check_staging_in_the_sort_matches_stage() {
+  using V = Vec<Dim>;
+  using S = Spin<Dim>;
+  using H = typename LinearLaw<Dim>::History;
+  constexpr int sd = ContactBatch<Dim>::spin_dim;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::uint32_t n = 2 * ContactBatch<Dim>::capacity;
+  std::vector<V> x(n), v(n);
+  std::vector<S> w(n);
+  std::vector<double> rad(n), im(n);
+  std::vector<H> hist(n / 2);
+  for (std::uint32_t g = 0; g < n; ++g) {
+    for (int a = 0; a < Dim; ++a) {
+      x[g][a] = 1e-2 * u(rng);
+      v[g][a] = u(rng);
+    }
+    if constexpr (Dim == 3) w[g] = S(300 * u(rng), 300 * u(rng), 300 * u(rng));
+    else w[g] = 300 * u(rng);
+    rad[g] = 0.75e-3 * (1.0 + 0.3 * u(rng));
+    im[g] = 1e5 * (1.0 + u(rng));
+  }
+  for (auto& h : hist)
+    for (int a = 0; a < Dim; ++a) h.t[a] = 1e-6 * u(rng);
+  const V period = V::Zero(), half = V::Constant(std::numeric_limits<double>::infinity());
+  ContactBatch<Dim> batch;
+  StagedContacts<Dim> after, in_sort;
+  for (std::uint32_t c = 0; c < ContactBatch<Dim>::capacity; ++c) {
+    const std::uint32_t i = 2 * c, j = 2 * c + 1;
+    batch.i[c] = i;
+    batch.j[c] = j;
+    batch.q[c] = c;
+    double vi[Dim], vj[Dim], si[sd], sj[sd];
+    for (int a = 0; a < Dim; ++a) {
+      in_sort.put_separation(a, c, x[i][a] - x[j][a]);
+      vi[a] = v[i][a];
+      vj[a] = v[j][a];
+    }
+    for (int a = 0; a < sd; ++a) {
+      si[a] = component(w[i], a);
+      sj[a] = component(w[j], a);
+    }
+    in_sort.put_rest(c, vi, si, rad[i], im[i], vj, sj, rad[j], im[j], hist[c].t.data());
+  }
+  batch.count = ContactBatch<Dim>::capacity;
+  after.stage(batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(), period, half);
+  int differ = 0;
+  for (std::uint32_t c = 0; c < batch.count; ++c) {
+    for (int a = 0; a < Dim; ++a)
+      differ += (after.d(a, c) != in_sort.d(a, c)) + (after.dv(a, c) != in_sort.dv(a, c)) +
+                (after.hist(a, c) != in_sort.hist(a, c));
+    for (int a = 0; a < sd; ++a) differ += after.spin(a, c) != in_sort.spin(a, c);
+    differ += (after.ri(c) != in_sort.ri(c)) + (after.rj(c) != in_sort.rj(c)) + (after.imsum(c) != in_sort.imsum(c));
+  }
+  CHECK(differ == 0);
+}
+
 }  // namespace linear_batch_test
 
 TEST_CASE("linear_batch_kernel_matches_the_per_contact_law_2d") { linear_batch_test::check_all_damping_modes<2>(); }
 TEST_CASE("linear_batch_kernel_matches_the_per_contact_law_3d") { linear_batch_test::check_all_damping_modes<3>(); }
+TEST_CASE("staging_in_the_sort_gives_the_bits_of_stage") {
+  linear_batch_test::check_staging_in_the_sort_matches_stage<2>();
+  linear_batch_test::check_staging_in_the_sort_matches_stage<3>();
+}

@@ -319,6 +319,9 @@ private:
     SlabFlags& operator=(SlabFlags&&) noexcept = default;
   } slab_done_;
   std::uint64_t contact_epoch_ = 0;
+  // per slab: stage the kernel's inputs in the sort this step (pair_rows_batched); set from the
+  // slab's share of touching pairs in the previous step
+  std::vector<std::uint8_t> slab_stage_in_sort_;
   std::vector<double> block_acc_;  // per block: local dissipation, external work, dashpot loss
   std::vector<double> thread_disp2_;  // per thread: largest squared drift since the rebuild (forces_and_kick)
   // viscous parts of the contact force and torque per grain (track_energy): dashpot, and the
@@ -639,6 +642,7 @@ private:
       return n ? std::min(T - 1, mid * T / n) : 0;
     };
     if (slab_done_.flags.size() != slabs) slab_done_.flags = std::vector<std::atomic<std::uint64_t>>(slabs);
+    if (slab_stage_in_sort_.size() != slabs) slab_stage_in_sort_.assign(slabs, 0);
     const std::uint64_t epoch = ++contact_epoch_;
     SINKHOLE_DEM_OMP(omp parallel num_threads(threads_) if(par))
     {
@@ -659,9 +663,12 @@ private:
           wait_for_lower_colours(s, epoch);
           EnergyTally dummy;
           EnergyTally& tally = Track ? slab_tally_[s] : dummy;
-          if constexpr (!Track && batchable_law<Law>)
-            pair_rows_batched<Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt);
-          else
+          if constexpr (!Track && batchable_law<Law>) {
+            const std::size_t lo_s = nl_.slab_start[s], hi_s = nl_.slab_start[s + 1];
+            const double touching = slab_stage_in_sort_[s] ? pair_rows_batched<Periodic, true>(lo_s, hi_s, dt)
+                                                           : pair_rows_batched<Periodic, false>(lo_s, hi_s, dt);
+            slab_stage_in_sort_[s] = touching >= stage_in_sort_above;
+          } else
             pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
           slab_done_.flags[s].store(epoch, std::memory_order_release);
         }
@@ -822,9 +829,20 @@ private:
   // rows' pairs are sorted into batches of contacts (no branch on contact: a pair apart has its
   // history cleared by a select), each batch is evaluated by the vectorized kernel, and its
   // forces are added in batch order -- a fixed order per slab, so thread-count independent.
-  template <bool Periodic>
-  void pair_rows_batched(std::size_t begin, std::size_t end, double dt) {
+  // The kernel's inputs are staged after the sort, contact by contact (StagedContacts::stage),
+  // or with StageInSort by the sort itself, for every listed pair (overwritten when the pair is
+  // apart): that saves reloading grain i's data and the pair's indices, but costs a pair apart
+  // its loads and stores -- 5% faster on the settled lattice of BM_Step (99% of the listed pairs
+  // touch), 1.4x slower on the peers' S1 bed (docs/dem.md). Returns the share of listed pairs
+  // that touch, from which the caller picks the next step's way per slab.
+  static constexpr double stage_in_sort_above = 0.9;
+  template <bool Periodic, bool StageInSort>
+  double pair_rows_batched(std::size_t begin, std::size_t end, double dt) {
     const VecD* __restrict x = p_.position.data();
+    const VecD* __restrict v = p_.velocity.data();
+    constexpr int spin_components = ContactBatch<Dim>::spin_dim;
+    const double* __restrict w = reinterpret_cast<const double*>(p_.spin.data());  // spin_components a grain
+    const double* __restrict im = p_.inv_mass.data();
     VecD* __restrict f = p_.force.data();
     SpinD* __restrict t = p_.torque.data();
     const double* __restrict r = p_.radius.data();
@@ -836,6 +854,7 @@ private:
                            law_.tangential.damping.mode() == ViscousDamping::Mode::restitution;
     ContactBatch<Dim> b;  // on the stack: one per thread
     StagedContacts<Dim> staged;
+    std::size_t touched = 0;
     auto flush = [&]() {
       auto evaluate = [&](const auto& in) {
         if (sqrt_mass) evaluate_linear_batch<true>(law_, b, in, dt);
@@ -845,7 +864,8 @@ private:
         evaluate(GatheredContacts<Dim, History>(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist,
                                                 period, half_period));
       } else {
-        staged.template stage<true>(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist, period, half_period);
+        if constexpr (!StageInSort)
+          staged.template stage<true>(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist, period, half_period);
         evaluate(staged);
       }
       for (std::uint32_t c = 0; c < b.count; ++c) {
@@ -865,6 +885,7 @@ private:
           t[j] += b.torque_j[0][c];
         }
       }
+      touched += b.count;
       b.count = 0;
     };
     double per[Dim], half[Dim];
@@ -877,9 +898,11 @@ private:
     std::uint32_t count = 0;
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t kb = off[i], ke = off[i + 1];
-      double xi[Dim];
+      double xi[Dim], vi[Dim], si[spin_components];
       for (int a = 0; a < Dim; ++a) xi[a] = x[i][a];
-      const double ri = r[i];
+      for (int a = 0; a < Dim; ++a) vi[a] = v[i][a];
+      for (int a = 0; a < spin_components; ++a) si[a] = w[spin_components * i + a];
+      const double ri = r[i], imi = im[i];
       for (std::uint32_t q = kb; q < ke; ++q) {
         const std::uint32_t j = nb[q];
         // the separation in registers (minimum_image on a VecD went through the stack, and the
@@ -891,8 +914,14 @@ private:
           d2 += d * d;
           if constexpr (!gather_contact_inputs) staged.put_separation(a, count, d);  // kept if touching
         }
-        const double rs = ri + r[j];
+        const double rj = r[j], rs = ri + rj;
         const bool touching = d2 < rs * rs;
+        if constexpr (!gather_contact_inputs && StageInSort) {
+          double vj[Dim], sj[spin_components];
+          for (int a = 0; a < Dim; ++a) vj[a] = v[j][a];
+          for (int a = 0; a < spin_components; ++a) sj[a] = w[spin_components * j + a];
+          staged.put_rest(count, vi, si, ri, imi, vj, sj, rj, im[j], hist[q].t.data());
+        }
         hist[q].keep_if(touching);
         b.i[count] = static_cast<std::uint32_t>(i);
         b.j[count] = j;
@@ -907,6 +936,8 @@ private:
     }
     b.count = count;
     flush();
+    const std::uint32_t listed = off[end] - off[begin];
+    return listed ? static_cast<double>(touched) / listed : 1.0;
   }
 
   template <bool Track>

@@ -116,7 +116,30 @@ struct StagedContacts {
   SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return rj_[c]; }
   SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return imsum_[c]; }
 
+  /// r_i w_i + r_j w_j, rounded alike wherever it is staged (an explicit FMA where the CPU has
+  /// one: the compiler may contract the expression differently in stage and put_rest, and the
+  /// two must give the same bits).
+  static SINKHOLE_DEM_INLINE double spin_term(double ri, double wi, double rj, double wj) {
+#ifdef __FMA__
+    return std::fma(ri, wi, rj * wj);
+#else
+    return ri * wi + rj * wj;
+#endif
+  }
   SINKHOLE_DEM_INLINE void put_separation(int a, std::uint32_t c, double d) { d_[a][c] = d; }
+  /// The rest of pair c's inputs but the separation, from grain i's values (kept in registers
+  /// along its row) and grain j's.
+  SINKHOLE_DEM_INLINE void put_rest(std::uint32_t c, const double* vi, const double* si, double ri, double imi,
+                                    const double* vj, const double* sj, double rj, double imj, const double* h) {
+    for (int a = 0; a < Dim; ++a) {
+      dv_[a][c] = vi[a] - vj[a];
+      hist_[a][c] = h[a];
+    }
+    for (int a = 0; a < spin_dim; ++a) spin_[a][c] = spin_term(ri, si[a], rj, sj[a]);
+    ri_[c] = ri;
+    rj_[c] = rj;
+    imsum_[c] = imi + imj;
+  }
 
   template <bool SeparationPut = false, class History>
 #if defined(__GNUC__) && !defined(__clang__)
@@ -134,9 +157,9 @@ struct StagedContacts {
         hist_[a][c] = hist[q].t[a];
       }
       if constexpr (Dim == 3) {
-        for (int a = 0; a < 3; ++a) spin_[a][c] = ri * w[i][a] + rj * w[j][a];
+        for (int a = 0; a < 3; ++a) spin_[a][c] = spin_term(ri, w[i][a], rj, w[j][a]);
       } else {
-        spin_[0][c] = ri * w[i] + rj * w[j];
+        spin_[0][c] = spin_term(ri, w[i], rj, w[j]);
       }
       ri_[c] = ri;
       rj_[c] = rj;
