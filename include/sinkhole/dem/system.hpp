@@ -922,7 +922,11 @@ private:
           for (int a = 0; a < spin_components; ++a) sj[a] = w[spin_components * j + a];
           staged.put_rest(count, vi, si, ri, imi, vj, sj, rj, im[j], hist[q].t.data());
         }
-        hist[q].keep_if(touching);
+        if constexpr (StageInSort) {  // nearly every pair touches: a predicted branch, no store
+          if (!touching) hist[q] = History{};
+        } else {
+          hist[q].keep_if(touching);
+        }
         b.i[count] = static_cast<std::uint32_t>(i);
         b.j[count] = j;
         b.q[count] = q;
