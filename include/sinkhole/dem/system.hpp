@@ -923,7 +923,7 @@ private:
           staged.put_rest(count, vi, si, ri, imi, vj, sj, rj, im[j], hist[q].t.data());
         }
         if constexpr (StageInSort) {  // nearly every pair touches: a predicted branch, no store
-          if (!touching) hist[q] = History{};
+          if (!touching) hist[q].keep_if(false);  // (the multiply by 0 of the other way: the same bits)
         } else {
           hist[q].keep_if(touching);
         }
