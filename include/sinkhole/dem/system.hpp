@@ -827,13 +827,14 @@ private:
 
   // The fast path of the linear law without energy tracking (contact/linear_batch.hpp): the
   // rows' pairs are sorted into batches of contacts (no branch on contact: a pair apart has its
-  // history cleared by a select), each batch is evaluated by the vectorized kernel, and its
+  // history cleared by a multiply by 0 or 1; where nearly all touch, behind a predicted branch),
+  // each batch is evaluated by the vectorized kernel, and its
   // forces are added in batch order -- a fixed order per slab, so thread-count independent.
   // The kernel's inputs are staged after the sort, contact by contact (StagedContacts::stage),
   // or with StageInSort by the sort itself, for every listed pair (overwritten when the pair is
   // apart): that saves reloading grain i's data and the pair's indices, but costs a pair apart
-  // its loads and stores -- 5% faster on the settled lattice of BM_Step (99% of the listed pairs
-  // touch), 1.4x slower on the peers' S1 bed (docs/dem.md). Returns the share of listed pairs
+  // its loads and stores -- 6% faster on the settled lattice of BM_Step (99% of the listed pairs
+  // touch), 1.45x slower on the peers' S1 bed (docs/dem.md). Returns the share of listed pairs
   // that touch, from which the caller picks the next step's way per slab.
   static constexpr double stage_in_sort_above = 0.9;
   template <bool Periodic, bool StageInSort>
