@@ -857,6 +857,7 @@ private:
     StagedContacts<Dim> staged;
     std::size_t touched = 0;
     auto flush = [&]() {
+      if (b.count == 0) return;  // (also: no row of `staged` is read before the sort wrote it)
       auto evaluate = [&](const auto& in) {
         if (sqrt_mass) evaluate_linear_batch<true>(law_, b, in, dt);
         else evaluate_linear_batch<false>(law_, b, in, dt);
