@@ -216,10 +216,10 @@ struct LinearBatchTerms {
 };
 
 // Contact c of the batch (the loop body of evaluate_linear_batch). With Edge the spring force
-// carries contact_edge_factor; without, it flags in batch.edge (and returns 1 for) a contact
-// that may be on an edge step, for the caller to evaluate again with Edge.
+// carries contact_edge_factor; without, it flags in batch.edge a contact that may be on an
+// edge step, for the caller to evaluate again with Edge.
 template <bool SqrtMass, bool Edge, int Dim, class Inputs>
-SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP int linear_contact(const LinearBatchTerms& k, ContactBatch<Dim>& batch,
+SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP void linear_contact(const LinearBatchTerms& k, ContactBatch<Dim>& batch,
                                                             const Inputs& in, std::uint32_t c) {
   const double dt = k.dt;
   double d[Dim];
@@ -320,7 +320,6 @@ SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP int linear_contact(const LinearBatchTerm
     batch.torque_i[0][c] = li * tz;
     batch.torque_j[0][c] = lj * tz;
   }
-  return maybe_edge ? 1 : 0;
 }
 
 // The contacts flagged in batch.edge, again with the edge factor, one by one (kept scalar: a
@@ -353,12 +352,20 @@ SINKHOLE_DEM_KERNEL void evaluate_linear_batch(const ContactLaw<Dim, LinearNorma
                                    detail::DashpotTerms(law.tangential.damping, ks),
                                    law.normal.clip_tensile};
   const std::uint32_t n = batch.count;
-  int edges = 0;
+  // The flagged contacts are counted in a loop of their own: an int count in this loop, beside
+  // its double lanes, kept GCC 12 from vectorizing it at all in SSE2 builds (BM_Step<3>/10000/1
+  // 1.34x slower, 2D 1.5x), and a double one cost AVX2 builds 2%.
 #if defined(_OPENMP)
-#pragma omp simd reduction(+ : edges)
+#pragma omp simd
 #endif
-  for (std::uint32_t c = 0; c < n; ++c) edges += detail::linear_contact<SqrtMass, false>(k, batch, in, c);
-  if (edges > 0 && law.normal.edge_correction) detail::linear_contact_edges<SqrtMass>(k, batch, in);
+  for (std::uint32_t c = 0; c < n; ++c) detail::linear_contact<SqrtMass, false>(k, batch, in, c);
+  if (!law.normal.edge_correction) return;
+  double flagged = 0.0;
+#if defined(_OPENMP)
+#pragma omp simd reduction(+ : flagged)
+#endif
+  for (std::uint32_t c = 0; c < n; ++c) flagged += batch.edge[c];
+  if (flagged > 0.0) detail::linear_contact_edges<SqrtMass>(k, batch, in);
 }
 
 }  // namespace sinkhole::dem
