@@ -667,7 +667,10 @@ private:
             const std::size_t lo_s = nl_.slab_start[s], hi_s = nl_.slab_start[s + 1];
             const double touching = slab_stage_in_sort_[s] ? pair_rows_batched<Periodic, true>(lo_s, hi_s, dt)
                                                            : pair_rows_batched<Periodic, false>(lo_s, hi_s, dt);
-            slab_stage_in_sort_[s] = touching >= stage_in_sort_above;
+            // written only on a change: the flags of all slabs share a cache line, and a store
+            // every step would move it between the cores
+            const std::uint8_t stage = touching >= stage_in_sort_above;
+            if (slab_stage_in_sort_[s] != stage) slab_stage_in_sort_[s] = stage;
           } else
             pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
           slab_done_.flags[s].store(epoch, std::memory_order_release);
