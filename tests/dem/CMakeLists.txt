@@ -9,3 +9,15 @@ file(GLOB dem_validation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/v
 if(dem_validation_sources)
   sinkhole_add_test(dem_validation SOURCES ${dem_validation_sources} LABELS validation TIMEOUT 3600)
 endif()
+# The linear law's batch kernel must be SIMD code in every optimized GCC x86-64 build, where
+# System uses it (docs/dem.md, "The SSE2 kernel had stopped vectorizing": a change to its loop
+# once left the default build's kernel scalar while GCC still reported the loop vectorized).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  find_program(SINKHOLE_OBJDUMP objdump)
+  if(SINKHOLE_OBJDUMP)
+    add_test(NAME dem.kernel_is_simd
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-kernel-simd ${SINKHOLE_OBJDUMP} $<TARGET_FILE:test_dem>)
+    set_tests_properties(dem.kernel_is_simd PROPERTIES LABELS unit)
+  endif()
+endif()
