@@ -354,7 +354,7 @@ SINKHOLE_DEM_KERNEL void evaluate_linear_batch(const ContactLaw<Dim, LinearNorma
   const std::uint32_t n = batch.count;
   // The flagged contacts are counted in a loop of their own: an int count in this loop, beside
   // its double lanes, kept GCC 12 from vectorizing it at all in SSE2 builds (BM_Step<3>/10000/1
-  // 1.34x slower, 2D 1.5x), and a double one cost AVX2 builds 2%.
+  // 1.35x slower, 2D 1.54x; docs/dem.md), and a double one cost AVX2 builds 2%.
 #if defined(_OPENMP)
 #pragma omp simd
 #endif
