@@ -4,10 +4,12 @@
 // particle_steps_per_cpu_s (per CPU second of the whole process, all threads: on a loaded
 // machine the wall figure measures the load, this one the code), bytes_per_grain (grain +
 // neighbour + contact storage / N), contact_change (the contact count's relative change over the
-// timed steps).
+// timed steps). The label names the contact kernel's instruction set (kernel_isa.hpp;
+// SINKHOLE_KERNEL_ISA picks one).
 #include <benchmark/benchmark.h>
 
 #include <ctime>
+#include <string>
 
 #include "dem_packing.hpp"
 
@@ -39,6 +41,7 @@ static void BM_Step(benchmark::State& state) {
   state.counters["particle_steps_per_cpu_s"] =
       static_cast<double>(n) * static_cast<double>(state.iterations()) / cpu;
   state.counters["bytes_per_grain"] = sys.bytes_per_grain();
+  state.SetLabel(std::string("kernel ") + dem::kernel_isa_name(sys.kernel_isa()));
   state.counters["contacts_per_grain"] = static_cast<double>(sys.contact_count()) / static_cast<double>(n);
   // relative change of the contact count over the timed steps: ~0 for a settled state
   state.counters["contact_change"] = static_cast<double>(sys.contact_count()) / contacts0 - 1.0;

@@ -226,6 +226,7 @@ int run(const Scene& s, const Options& o) {
               steps, data.size());
   std::printf("neighbour builds %zu, pairs in list %zu, contacts %zu\n",
               sys.neighbor_list().build_count(), sys.neighbor_list().pair_count(), sys.contact_count());
+  std::printf("contact kernel %s\n", dem::kernel_isa_name(sys.kernel_isa()));
   std::printf("PEER_RESULT kinetic_energy %.15g bed_top %.15g atoms %zu\n",
               sys.energy().kinetic_translational, top(), sys.size());
   return 0;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sinkhole/dem.hpp"
@@ -29,20 +30,39 @@ struct Worst {
 double component(double s, int) { return s; }
 double component(const Vec<3>& s, int a) { return s[a]; }
 
-// Largest |a - b| / scale over the random contacts, per output.
+// Random overlapping pairs (g, g + 1): 2.5 batches of them.
 template <int Dim>
-Worst<Dim> compare(const LinearLaw<Dim>& law, unsigned seed, bool gathered) {
+struct RandomPairs {
   using V = Vec<Dim>;
   using S = Spin<Dim>;
   using H = typename LinearLaw<Dim>::History;
+  static constexpr int n = 5 * static_cast<int>(ContactBatch<Dim>::capacity);
+  std::vector<V> x = std::vector<V>(n), v = std::vector<V>(n);
+  std::vector<S> w = std::vector<S>(n);
+  std::vector<double> rad = std::vector<double>(n), im = std::vector<double>(n);
+  std::vector<H> hist = std::vector<H>(n / 2);
+  V period, half;
+
+  explicit RandomPairs(unsigned seed);
+  /// Batch number `first / capacity` of the pairs.
+  void fill(ContactBatch<Dim>& batch, std::uint32_t first) const {
+    batch.count = 0;
+    for (std::uint32_t p = first; p < std::min<std::uint32_t>(n / 2, first + ContactBatch<Dim>::capacity); ++p) {
+      batch.i[batch.count] = 2 * p;
+      batch.j[batch.count] = 2 * p + 1;
+      batch.q[batch.count] = p;
+      ++batch.count;
+    }
+  }
+};
+
+template <int Dim>
+RandomPairs<Dim>::RandomPairs(unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double r0 = dem_test::r, dt = 1e-7, box = 20 * r0;
-  const int n = 5 * static_cast<int>(ContactBatch<Dim>::capacity);  // 2.5 batches of pairs
-  std::vector<V> x(n), v(n);
-  std::vector<S> w(n);
-  std::vector<double> rad(n), im(n);
-  V period = V::Constant(box), half = V::Constant(0.5 * box);
+  const double r0 = dem_test::r, box = 20 * r0;
+  period = V::Constant(box);
+  half = V::Constant(0.5 * box);
   period[Dim - 1] = 0.0;  // the last axis is not periodic
   half[Dim - 1] = std::numeric_limits<double>::infinity();
   auto spin = [&](double s) {
@@ -70,35 +90,48 @@ Worst<Dim> compare(const LinearLaw<Dim>& law, unsigned seed, bool gathered) {
     im[g] = (g % 10 == 4) ? 0.0 : 1.0 / m;
     im[g + 1] = (g % 20 == 4) ? 0.0 : 1.0 / (m * (1.0 + 0.5 * u(rng)));
   }
-  std::vector<H> hist(n / 2);
   for (auto& h : hist)  // springs from 0 to beyond the Coulomb limit (mu fn / ks ~ 1e-6 m)
     for (int a = 0; a < Dim; ++a) h.t[a] = 3e-6 * u(rng);
+}
 
+constexpr double test_dt = 1e-7;
+
+// The pairs' batch from `first` on, evaluated by the kernel with the given inputs and variant.
+template <int Dim>
+void evaluate_pairs(const LinearLaw<Dim>& law, const RandomPairs<Dim>& pairs, std::uint32_t first, bool gathered,
+                    KernelIsa isa, ContactBatch<Dim>& batch) {
+  const auto& [x, v, w, rad, im, hist, period, half] = pairs;
+  pairs.fill(batch, first);
+  const bool sqrt_mass = law.normal.damping.mode() == ViscousDamping::Mode::restitution ||
+                         law.tangential.damping.mode() == ViscousDamping::Mode::restitution;
+  auto evaluate = [&](const auto& in) {
+    if (sqrt_mass) evaluate_linear_batch<true>(law, batch, in, test_dt, isa);
+    else evaluate_linear_batch<false>(law, batch, in, test_dt, isa);
+  };
+  if (gathered) {
+    evaluate(GatheredContacts<Dim, typename RandomPairs<Dim>::H>(batch, x.data(), v.data(), w.data(), rad.data(),
+                                                                 im.data(), hist.data(), period, half));
+  } else {
+    StagedContacts<Dim> staged;
+    staged.stage(batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(), period, half);
+    evaluate(staged);
+  }
+}
+
+// Largest |a - b| / scale over the random contacts, per output.
+template <int Dim>
+Worst<Dim> compare(const LinearLaw<Dim>& law, unsigned seed, bool gathered, KernelIsa isa) {
+  using V = Vec<Dim>;
+  using S = Spin<Dim>;
+  using H = typename LinearLaw<Dim>::History;
+  const RandomPairs<Dim> pairs(seed);
+  const auto& [x, v, w, rad, im, hist, period, half] = pairs;
+  const double r0 = dem_test::r, dt = test_dt;
   ContactBatch<Dim> batch;
-  StagedContacts<Dim> staged;
   Worst<Dim> worst;
   const double fscale = law.normal.kn * 1e-5, tscale = fscale * r0, hscale = 1e-6;
-  for (std::uint32_t first = 0; first < static_cast<std::uint32_t>(n / 2); first += ContactBatch<Dim>::capacity) {
-    batch.count = 0;
-    for (std::uint32_t p = first; p < std::min<std::uint32_t>(n / 2, first + ContactBatch<Dim>::capacity); ++p) {
-      batch.i[batch.count] = 2 * p;
-      batch.j[batch.count] = 2 * p + 1;
-      batch.q[batch.count] = p;
-      ++batch.count;
-    }
-    const bool sqrt_mass = law.normal.damping.mode() == ViscousDamping::Mode::restitution ||
-                           law.tangential.damping.mode() == ViscousDamping::Mode::restitution;
-    auto evaluate = [&](const auto& in) {
-      if (sqrt_mass) evaluate_linear_batch<true>(law, batch, in, dt);
-      else evaluate_linear_batch<false>(law, batch, in, dt);
-    };
-    if (gathered) {
-      evaluate(GatheredContacts<Dim, H>(batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(), period,
-                                        half));
-    } else {
-      staged.stage(batch, x.data(), v.data(), w.data(), rad.data(), im.data(), hist.data(), period, half);
-      evaluate(staged);
-    }
+  for (std::uint32_t first = 0; first < static_cast<std::uint32_t>(pairs.n / 2); first += ContactBatch<Dim>::capacity) {
+    evaluate_pairs(law, pairs, first, gathered, isa, batch);
     for (std::uint32_t c = 0; c < batch.count; ++c) {
       const std::uint32_t i = batch.i[c], j = batch.j[c], q = batch.q[c];
       V d = x[i] - x[j];
@@ -143,10 +176,12 @@ void check_all_damping_modes() {
       law.tangential.damping = ViscousDamping::restitution(0.7);
     }
     law.normal.clip_tensile = mode == 3;
+    for (const KernelIsa isa : {KernelIsa::compiled, KernelIsa::avx2, KernelIsa::avx512})
     for (const bool gathered : {false, true}) {
-      const Worst<Dim> e = compare<Dim>(law, 17u + static_cast<unsigned>(mode), gathered);
-      INFO("Dim ", Dim, " damping mode ", mode, gathered ? ", gathered" : ", staged", " inputs: ", e.sticking,
-           " sticking, ", e.sliding, " sliding, ", e.fixed, " fixed");
+      if (!kernel_isa_available(isa)) continue;
+      const Worst<Dim> e = compare<Dim>(law, 17u + static_cast<unsigned>(mode), gathered, isa);
+      INFO("Dim ", Dim, " damping mode ", mode, gathered ? ", gathered" : ", staged", " inputs, kernel ",
+           kernel_isa_name(isa), ": ", e.sticking, " sticking, ", e.sliding, " sliding, ", e.fixed, " fixed");
       CHECK(e.sliding > 20);
       CHECK(e.sticking > 20);
       CHECK(e.fixed > 0);
@@ -218,10 +253,54 @@ void check_staging_in_the_sort_matches_stage() {
   CHECK(differ == 0);
 }
 
+// Every instruction-set variant of the kernel (kernel_isa.hpp) gives the bits of the build's own
+// code: the variants contract no multiply-add, so a default build's results do not depend on the
+// machine it runs on.
+template <int Dim>
+int variants_differing_from_compiled() {
+  int differ = 0, compared = 0;
+  for (int mode = 0; mode < 3; ++mode) {
+    LinearLaw<Dim> law = mode == 1 ? peers_law<Dim>() : table_5_1_law<Dim>();
+    if (mode == 2) law.normal.damping = ViscousDamping::restitution(0.5);
+    const RandomPairs<Dim> pairs(40u + static_cast<unsigned>(mode));
+    for (std::uint32_t first = 0; first < static_cast<std::uint32_t>(pairs.n / 2); first += ContactBatch<Dim>::capacity)
+      for (const KernelIsa isa : {KernelIsa::avx2, KernelIsa::avx512}) {
+        if (!kernel_isa_available(isa)) continue;
+        ContactBatch<Dim> reference, variant;
+        evaluate_pairs(law, pairs, first, false, KernelIsa::compiled, reference);
+        evaluate_pairs(law, pairs, first, false, isa, variant);
+        for (std::uint32_t c = 0; c < reference.count; ++c) {
+          ++compared;
+          for (int a = 0; a < Dim; ++a)
+            differ += (reference.force[a][c] != variant.force[a][c]) + (reference.history[a][c] != variant.history[a][c]);
+          for (int a = 0; a < ContactBatch<Dim>::spin_dim; ++a)
+            differ += (reference.torque_i[a][c] != variant.torque_i[a][c]) +
+                      (reference.torque_j[a][c] != variant.torque_j[a][c]);
+        }
+      }
+  }
+  MESSAGE("Dim ", Dim, ": ", compared, " contacts compared with the compiled kernel (variants here: ",
+          std::string(kernel_isa_available(KernelIsa::avx2) ? "avx2 " : "") +
+              (kernel_isa_available(KernelIsa::avx512) ? "avx512" : ""),
+          ")");
+  return differ;
+}
+
 }  // namespace linear_batch_test
 
 TEST_CASE("linear_batch_kernel_matches_the_per_contact_law_2d") { linear_batch_test::check_all_damping_modes<2>(); }
 TEST_CASE("linear_batch_kernel_matches_the_per_contact_law_3d") { linear_batch_test::check_all_damping_modes<3>(); }
+TEST_CASE("kernel_variants_give_the_bits_of_the_compiled_kernel") {
+  CHECK(linear_batch_test::variants_differing_from_compiled<2>() == 0);
+  CHECK(linear_batch_test::variants_differing_from_compiled<3>() == 0);
+}
+TEST_CASE("a_kernel_variant_the_machine_lacks_is_a_clear_error") {
+  CHECK(choose_kernel_isa(nullptr) == active_kernel_isa());
+  CHECK(choose_kernel_isa("compiled") == KernelIsa::compiled);
+  CHECK_THROWS_WITH_AS(choose_kernel_isa("sse5"), doctest::Contains("not a kernel variant"), Error);
+  if (!kernel_isa_available(KernelIsa::avx512))
+    CHECK_THROWS_WITH_AS(choose_kernel_isa("avx512"), doctest::Contains("cannot run it"), Error);
+}
 TEST_CASE("staging_in_the_sort_gives_the_bits_of_stage") {
   linear_batch_test::check_staging_in_the_sort_matches_stage<2>();
   linear_batch_test::check_staging_in_the_sort_matches_stage<3>();

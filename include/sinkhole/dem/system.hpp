@@ -80,8 +80,13 @@ public:
                   const Domain<Dim>& domain = Domain<Dim>{}, const SystemSettings& settings = {})
       : law_(grain_law), wall_law_(wall_law), domain_(domain), settings_(settings) {
     domain_.validate();
+    if constexpr (batchable_law<Law>) kernel_isa_ = active_kernel_isa();  // a bad SINKHOLE_KERNEL_ISA fails here
     set_settings(settings);
   }
+
+  /// The instruction set of the contact batch kernel (kernel_isa.hpp; `compiled` for a law
+  /// without the batch kernel).
+  KernelIsa kernel_isa() const { return kernel_isa_; }
 
   // ---- grains ----
   Particles<Dim>& particles() { return p_; }
@@ -324,6 +329,7 @@ private:
   std::vector<std::uint8_t> slab_stage_in_sort_;
   std::vector<double> block_acc_;  // per block: local dissipation, external work, dashpot loss
   std::vector<double> thread_disp2_;  // per thread: largest squared drift since the rebuild (forces_and_kick)
+  KernelIsa kernel_isa_ = KernelIsa::compiled;  // the batch kernel's variant (kernel_isa.hpp)
   // viscous parts of the contact force and torque per grain (track_energy): dashpot, and the
   // tangential dashpot while sliding (booked as Coulomb loss)
   std::vector<VecD> dash_f_, slip_f_;
@@ -862,8 +868,8 @@ private:
     auto flush = [&]() {
       if (b.count == 0) return;  // (also: no row of `staged` is read before the sort wrote it)
       auto evaluate = [&](const auto& in) {
-        if (sqrt_mass) evaluate_linear_batch<true>(law_, b, in, dt);
-        else evaluate_linear_batch<false>(law_, b, in, dt);
+        if (sqrt_mass) evaluate_linear_batch<true>(law_, b, in, dt, kernel_isa_);
+        else evaluate_linear_batch<false>(law_, b, in, dt, kernel_isa_);
       };
       if constexpr (gather_contact_inputs) {
         evaluate(GatheredContacts<Dim, History>(b, x, p_.velocity.data(), p_.spin.data(), r, p_.inv_mass.data(), hist,

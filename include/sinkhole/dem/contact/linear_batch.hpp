@@ -18,6 +18,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "kernel_isa.hpp"
 #include "law.hpp"
 
 // The kernel is compiled as if FP operations never trap (GCC: -fno-trapping-math for this
@@ -108,13 +109,13 @@ struct StagedContacts {
   alignas(64) double hist_[Dim][capacity];
   alignas(64) double ri_[capacity], rj_[capacity], imsum_[capacity];
 
-  SINKHOLE_DEM_NOTRAP double d(int a, std::uint32_t c) const { return d_[a][c]; }
-  SINKHOLE_DEM_NOTRAP double dv(int a, std::uint32_t c) const { return dv_[a][c]; }
-  SINKHOLE_DEM_NOTRAP double spin(int a, std::uint32_t c) const { return spin_[a][c]; }
-  SINKHOLE_DEM_NOTRAP double hist(int a, std::uint32_t c) const { return hist_[a][c]; }
-  SINKHOLE_DEM_NOTRAP double ri(std::uint32_t c) const { return ri_[c]; }
-  SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return rj_[c]; }
-  SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return imsum_[c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double d(int a, std::uint32_t c) const { return d_[a][c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double dv(int a, std::uint32_t c) const { return dv_[a][c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double spin(int a, std::uint32_t c) const { return spin_[a][c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double hist(int a, std::uint32_t c) const { return hist_[a][c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double ri(std::uint32_t c) const { return ri_[c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return rj_[c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return imsum_[c]; }
 
   /// r_i w_i + r_j w_j, rounded alike wherever it is staged (an explicit FMA where the CPU has
   /// one: the compiler may contract the expression differently in stage and put_rest, and the
@@ -195,17 +196,17 @@ struct GatheredContacts {
       half[a] = half_period[a];
     }
   }
-  SINKHOLE_DEM_NOTRAP std::size_t i(std::uint32_t c) const { return batch.i[c]; }
-  SINKHOLE_DEM_NOTRAP std::size_t j(std::uint32_t c) const { return batch.j[c]; }
-  SINKHOLE_DEM_NOTRAP double d(int a, std::uint32_t c) const {
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP std::size_t i(std::uint32_t c) const { return batch.i[c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP std::size_t j(std::uint32_t c) const { return batch.j[c]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double d(int a, std::uint32_t c) const {
     return minimum_image_select(X[Dim * i(c) + a] - X[Dim * j(c) + a], per[a], half[a]);
   }
-  SINKHOLE_DEM_NOTRAP double dv(int a, std::uint32_t c) const { return V[Dim * i(c) + a] - V[Dim * j(c) + a]; }
-  SINKHOLE_DEM_NOTRAP double spin(int a, std::uint32_t c) const { return ri(c) * W[S * i(c) + a] + rj(c) * W[S * j(c) + a]; }
-  SINKHOLE_DEM_NOTRAP double hist(int a, std::uint32_t c) const { return H[Dim * batch.q[c] + a]; }
-  SINKHOLE_DEM_NOTRAP double ri(std::uint32_t c) const { return R[i(c)]; }
-  SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return R[j(c)]; }
-  SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return IM[i(c)] + IM[j(c)]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double dv(int a, std::uint32_t c) const { return V[Dim * i(c) + a] - V[Dim * j(c) + a]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double spin(int a, std::uint32_t c) const { return ri(c) * W[S * i(c) + a] + rj(c) * W[S * j(c) + a]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double hist(int a, std::uint32_t c) const { return H[Dim * batch.q[c] + a]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double ri(std::uint32_t c) const { return R[i(c)]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return R[j(c)]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return IM[i(c)] + IM[j(c)]; }
 };
 
 namespace detail {
@@ -332,25 +333,21 @@ void linear_contact_edges(const LinearBatchTerms& k, ContactBatch<Dim>& batch, c
   for (std::uint32_t c = 0; c < batch.count; ++c)
     if (batch.edge[c] != 0.0) linear_contact<SqrtMass, true>(k, batch, in, c);
 }
-}  // namespace detail
 
-/// Evaluates the contacts of `batch`, whose inputs `in` provides (StagedContacts or
-/// GatheredContacts), into its force, torque and history rows. With SqrtMass, the dashpots use
-/// sqrt(m_eff) (a restitution setting). The SIMD loop keeps the plain spring; the few contacts
-/// on their first or last step (contact_edge_factor) are evaluated again one by one: computing
-/// the factor in every lane cost 7-9% of BM_Step<3>/10000/1 (docs/dem.md).
+// The kernel's body, inlined into each instruction-set variant below.
 template <bool SqrtMass, int Dim, class Inputs>
-SINKHOLE_DEM_KERNEL void evaluate_linear_batch(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
-                                               ContactBatch<Dim>& batch, const Inputs& in, double dt) {
+SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP void linear_batch_body(
+    const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law, ContactBatch<Dim>& batch,
+    const Inputs& in, double dt) {
   const double kn = law.normal.kn, ks = law.tangential.ks;
-  const detail::LinearBatchTerms k{kn,
-                                   ks,
-                                   law.tangential.mu,
-                                   dt,
-                                   kn * dt * dt,
-                                   detail::DashpotTerms(law.normal.damping, kn),
-                                   detail::DashpotTerms(law.tangential.damping, ks),
-                                   law.normal.clip_tensile};
+  const LinearBatchTerms k{kn,
+                           ks,
+                           law.tangential.mu,
+                           dt,
+                           kn * dt * dt,
+                           DashpotTerms(law.normal.damping, kn),
+                           DashpotTerms(law.tangential.damping, ks),
+                           law.normal.clip_tensile};
   const std::uint32_t n = batch.count;
   // The flagged contacts are counted in a loop of their own: an int count in this loop, beside
   // its double lanes, kept GCC 12 from vectorizing it at all in SSE2 builds (BM_Step<3>/10000/1
@@ -358,14 +355,62 @@ SINKHOLE_DEM_KERNEL void evaluate_linear_batch(const ContactLaw<Dim, LinearNorma
 #if defined(_OPENMP)
 #pragma omp simd
 #endif
-  for (std::uint32_t c = 0; c < n; ++c) detail::linear_contact<SqrtMass, false>(k, batch, in, c);
+  for (std::uint32_t c = 0; c < n; ++c) linear_contact<SqrtMass, false>(k, batch, in, c);
   if (!law.normal.edge_correction) return;
   double flagged = 0.0;
 #if defined(_OPENMP)
 #pragma omp simd reduction(+ : flagged)
 #endif
   for (std::uint32_t c = 0; c < n; ++c) flagged += batch.edge[c];
-  if (flagged > 0.0) detail::linear_contact_edges<SqrtMass>(k, batch, in);
+  if (flagged > 0.0) linear_contact_edges<SqrtMass>(k, batch, in);
+}
+
+template <bool SqrtMass, int Dim, class Inputs>
+SINKHOLE_DEM_KERNEL void linear_batch_compiled(
+    const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law, ContactBatch<Dim>& batch,
+    const Inputs& in, double dt) {
+  linear_batch_body<SqrtMass>(law, batch, in, dt);
+}
+
+#if SINKHOLE_DEM_ISA_VARIANTS
+// The variants (kernel_isa.hpp): no contracted multiply-add (AVX-512F has FMA), so the bits are
+// the baseline's; no `arch=`, so the small inline helpers may still be inlined.
+#define SINKHOLE_DEM_VARIANT(isa) \
+  __attribute__((noinline, target(isa), optimize("no-trapping-math", "no-math-errno", "fp-contract=off"))) inline
+template <bool SqrtMass, int Dim, class Inputs>
+SINKHOLE_DEM_VARIANT("avx2")
+void linear_batch_avx2(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
+                       ContactBatch<Dim>& batch, const Inputs& in, double dt) {
+  linear_batch_body<SqrtMass>(law, batch, in, dt);
+}
+template <bool SqrtMass, int Dim, class Inputs>
+SINKHOLE_DEM_VARIANT("avx512f,avx512dq,avx512vl,avx512bw")
+void linear_batch_avx512(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
+                         ContactBatch<Dim>& batch, const Inputs& in, double dt) {
+  linear_batch_body<SqrtMass>(law, batch, in, dt);
+}
+#undef SINKHOLE_DEM_VARIANT
+#endif
+}  // namespace detail
+
+/// Evaluates the contacts of `batch`, whose inputs `in` provides (StagedContacts or
+/// GatheredContacts), into its force, torque and history rows, with the instruction set `isa`
+/// (kernel_isa.hpp; a variant this build or CPU lacks runs the build's own code). With SqrtMass,
+/// the dashpots use sqrt(m_eff) (a restitution setting). The SIMD loop keeps the plain spring;
+/// the few contacts on their first or last step (contact_edge_factor) are evaluated again one by
+/// one: computing the factor in every lane cost 7-9% of BM_Step<3>/10000/1 (docs/dem.md).
+template <bool SqrtMass, int Dim, class Inputs>
+inline void evaluate_linear_batch(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
+                                  ContactBatch<Dim>& batch, const Inputs& in, double dt,
+                                  KernelIsa isa = active_kernel_isa()) {
+#if SINKHOLE_DEM_ISA_VARIANTS
+  if (isa == KernelIsa::avx512) return detail::linear_batch_avx512<SqrtMass>(law, batch, in, dt);
+#if !defined(__AVX2__)
+  if (isa == KernelIsa::avx2) return detail::linear_batch_avx2<SqrtMass>(law, batch, in, dt);
+#endif
+#endif
+  (void)isa;
+  detail::linear_batch_compiled<SqrtMass>(law, batch, in, dt);
 }
 
 }  // namespace sinkhole::dem
