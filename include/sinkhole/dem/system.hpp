@@ -80,12 +80,11 @@ public:
                   const Domain<Dim>& domain = Domain<Dim>{}, const SystemSettings& settings = {})
       : law_(grain_law), wall_law_(wall_law), domain_(domain), settings_(settings) {
     domain_.validate();
-    if constexpr (batchable_law<Law>) kernel_isa_ = active_kernel_isa();  // a bad SINKHOLE_KERNEL_ISA fails here
+    kernel_isa_ = active_kernel_isa();  // a bad SINKHOLE_KERNEL_ISA fails here
     set_settings(settings);
   }
 
-  /// The instruction set of the contact batch kernel (kernel_isa.hpp; `compiled` for a law
-  /// without the batch kernel).
+  /// The instruction set of the contact batch kernel and the local damping (kernel_isa.hpp).
   KernelIsa kernel_isa() const { return kernel_isa_; }
 
   // ---- grains ----
@@ -329,7 +328,7 @@ private:
   std::vector<std::uint8_t> slab_stage_in_sort_;
   std::vector<double> block_acc_;  // per block: local dissipation, external work, dashpot loss
   std::vector<double> thread_disp2_;  // per thread: largest squared drift since the rebuild (forces_and_kick)
-  KernelIsa kernel_isa_ = KernelIsa::compiled;  // the batch kernel's variant (kernel_isa.hpp)
+  KernelIsa kernel_isa_ = KernelIsa::compiled;  // the batch kernel's and the damping's variant (kernel_isa.hpp)
   // viscous parts of the contact force and torque per grain (track_energy): dashpot, and the
   // tangential dashpot while sliding (booked as Coulomb loss)
   std::vector<VecD> dash_f_, slip_f_;
@@ -361,11 +360,14 @@ private:
       else if (d[a] < -half[a]) d[a] += period[a];
     }
   }
-  static double sign_of(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
-  // PFC's local damping on n force (or torque) components: x += -alpha |x| sign(y).
-  static void damp_components(double* __restrict x, const double* __restrict y, std::size_t n, double alpha) {
+  static SINKHOLE_DEM_INLINE double sign_of(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
+  // PFC's local damping on n force (or torque) components: x += -alpha |x| sign(y); a flat loop
+  // that vectorizes, SSE2 builds' with AVX-512 too (damp_components(isa, ...), kernel_isa.hpp).
+  static SINKHOLE_DEM_INLINE void damp_components_body(double* __restrict x, const double* __restrict y, std::size_t n,
+                                                       double alpha) {
     for (std::size_t k = 0; k < n; ++k) x[k] += -alpha * std::abs(x[k]) * sign_of(y[k]);
   }
+  SINKHOLE_DEM_ISA_VARIANTS_OF(damp_components, damp_components_body, )
   static constexpr std::size_t finish_chunk = 256;  // grains per pass of finish's effects and damping
 
   void check_dt() {
@@ -1056,9 +1058,9 @@ private:
         if (alpha > 0.0) {
           constexpr std::size_t S = Dim == 3 ? 3 : 1;
           static_assert(sizeof(VecD) == Dim * sizeof(double) && sizeof(SpinD) == S * sizeof(double));
-          damp_components(p_.force[c0].data(), p_.velocity[c0].data(), Dim * (c1 - c0), alpha);
-          damp_components(reinterpret_cast<double*>(&p_.torque[c0]), reinterpret_cast<const double*>(&p_.spin[c0]),
-                          S * (c1 - c0), alpha);
+          damp_components(kernel_isa_, p_.force[c0].data(), p_.velocity[c0].data(), Dim * (c1 - c0), alpha);
+          damp_components(kernel_isa_, reinterpret_cast<double*>(&p_.torque[c0]),
+                          reinterpret_cast<const double*>(&p_.spin[c0]), S * (c1 - c0), alpha);
         }
       }
       for (std::size_t i = c0; i < c1; ++i) {

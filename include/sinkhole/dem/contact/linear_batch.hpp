@@ -26,13 +26,11 @@
 // then be computed in every lane, so that the loop vectorizes without AVX-512's masked
 // arithmetic (with trapping math, SSE2 and AVX2 builds kept the loop scalar). GCC inlines only
 // between functions of equal optimize settings: the input policies' accessors carry the same
-// setting (SINKHOLE_DEM_NOTRAP), and the kernel itself is not inlined (a call per 64 contacts).
+// setting (SINKHOLE_DEM_NOTRAP).
 #if defined(__GNUC__) && !defined(__clang__)
 #define SINKHOLE_DEM_NOTRAP __attribute__((optimize("no-trapping-math", "no-math-errno")))
-#define SINKHOLE_DEM_KERNEL __attribute__((noinline)) SINKHOLE_DEM_NOTRAP inline
 #else
 #define SINKHOLE_DEM_NOTRAP
-#define SINKHOLE_DEM_KERNEL inline
 #endif
 
 namespace sinkhole::dem {
@@ -334,11 +332,11 @@ void linear_contact_edges(const LinearBatchTerms& k, ContactBatch<Dim>& batch, c
     if (batch.edge[c] != 0.0) linear_contact<SqrtMass, true>(k, batch, in, c);
 }
 
-// The kernel's body, inlined into each instruction-set variant below.
+// The kernel's body, inlined into each instruction-set variant (linear_batch below).
 template <bool SqrtMass, int Dim, class Inputs>
 SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP void linear_batch_body(
-    const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law, ContactBatch<Dim>& batch,
-    const Inputs& in, double dt) {
+    std::bool_constant<SqrtMass>, const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
+    ContactBatch<Dim>& batch, const Inputs& in, double dt) {
   const double kn = law.normal.kn, ks = law.tangential.ks;
   const LinearBatchTerms k{kn,
                            ks,
@@ -364,33 +362,9 @@ SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP void linear_batch_body(
   for (std::uint32_t c = 0; c < n; ++c) flagged += batch.edge[c];
   if (flagged > 0.0) linear_contact_edges<SqrtMass>(k, batch, in);
 }
-
-template <bool SqrtMass, int Dim, class Inputs>
-SINKHOLE_DEM_KERNEL void linear_batch_compiled(
-    const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law, ContactBatch<Dim>& batch,
-    const Inputs& in, double dt) {
-  linear_batch_body<SqrtMass>(law, batch, in, dt);
-}
-
-#if SINKHOLE_DEM_ISA_VARIANTS
-// The variants (kernel_isa.hpp): no contracted multiply-add (AVX-512F has FMA), so the bits are
-// the baseline's; no `arch=`, so the small inline helpers may still be inlined.
-#define SINKHOLE_DEM_VARIANT(isa) \
-  __attribute__((noinline, target(isa), optimize("no-trapping-math", "no-math-errno", "fp-contract=off"))) inline
-template <bool SqrtMass, int Dim, class Inputs>
-SINKHOLE_DEM_VARIANT("avx2")
-void linear_batch_avx2(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
-                       ContactBatch<Dim>& batch, const Inputs& in, double dt) {
-  linear_batch_body<SqrtMass>(law, batch, in, dt);
-}
-template <bool SqrtMass, int Dim, class Inputs>
-SINKHOLE_DEM_VARIANT("avx512f,avx512dq,avx512vl,avx512bw")
-void linear_batch_avx512(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
-                         ContactBatch<Dim>& batch, const Inputs& in, double dt) {
-  linear_batch_body<SqrtMass>(law, batch, in, dt);
-}
-#undef SINKHOLE_DEM_VARIANT
-#endif
+// linear_batch(isa, ...): the body not inlined into the caller (a call per 64 contacts), for the
+// build's own instruction set or one of the variants (kernel_isa.hpp)
+SINKHOLE_DEM_ISA_VARIANTS_OF(linear_batch, linear_batch_body, SINKHOLE_DEM_NOTRAP, "no-trapping-math", "no-math-errno")
 }  // namespace detail
 
 /// Evaluates the contacts of `batch`, whose inputs `in` provides (StagedContacts or
@@ -403,14 +377,7 @@ template <bool SqrtMass, int Dim, class Inputs>
 inline void evaluate_linear_batch(const ContactLaw<Dim, LinearNormal, LinearTangential<Dim>, NoRolling<Dim>>& law,
                                   ContactBatch<Dim>& batch, const Inputs& in, double dt,
                                   KernelIsa isa = active_kernel_isa()) {
-#if SINKHOLE_DEM_ISA_VARIANTS
-  if (isa == KernelIsa::avx512) return detail::linear_batch_avx512<SqrtMass>(law, batch, in, dt);
-#if !defined(__AVX2__)
-  if (isa == KernelIsa::avx2) return detail::linear_batch_avx2<SqrtMass>(law, batch, in, dt);
-#endif
-#endif
-  (void)isa;
-  detail::linear_batch_compiled<SqrtMass>(law, batch, in, dt);
+  detail::linear_batch(isa, std::bool_constant<SqrtMass>{}, law, batch, in, dt);
 }
 
 }  // namespace sinkhole::dem
