@@ -76,42 +76,43 @@ inline KernelIsa active_kernel_isa() {
 }  // namespace sinkhole::dem
 
 // SINKHOLE_DEM_ISA_VARIANTS_OF(name, body, compiled_attributes, variant_optimize...) defines
-// name(KernelIsa isa, args...), which runs body(args...) -- an always-inline function or
+// name(KernelIsa isa, args...), which returns body(args...) -- an always-inline function or
 // template -- compiled with the build's own flags (plus compiled_attributes) or, in a baseline
 // build, for AVX2 or AVX-512 as `isa` says. The variants are compiled with
 // optimize("fp-contract=off", variant_optimize...) (variant_optimize: the body's own optimize
 // settings, which an inlined body must share) and never with `arch=`, so that small inline
 // callees are still inlined into them.
 #if SINKHOLE_DEM_ISA_VARIANTS
-#define SINKHOLE_DEM_ISA_VARIANTS_OF(name, body, compiled_attributes, ...)                                          \
-  template <class... A>                                                                                             \
-  __attribute__((noinline)) compiled_attributes static void name##_compiled(A&&... a) {                            \
-    body(std::forward<A>(a)...);                                                                                    \
-  }                                                                                                                 \
-  template <class... A>                                                                                             \
-  __attribute__((noinline, target("avx2"), optimize("fp-contract=off" __VA_OPT__(, ) __VA_ARGS__))) static void    \
-      name##_avx2(A&&... a) {                                                                                       \
-    body(std::forward<A>(a)...);                                                                                    \
-  }                                                                                                                 \
-  template <class... A>                                                                                             \
-  __attribute__((noinline, target("avx512f,avx512dq,avx512vl,avx512bw"),                                            \
-                 optimize("fp-contract=off" __VA_OPT__(, ) __VA_ARGS__))) static void name##_avx512(A&&... a) {    \
-    body(std::forward<A>(a)...);                                                                                    \
-  }                                                                                                                 \
-  template <class... A>                                                                                             \
-  static void name(::sinkhole::dem::KernelIsa isa, A&&... a) {                                                      \
-    if (isa == ::sinkhole::dem::KernelIsa::avx512) return name##_avx512(std::forward<A>(a)...);                     \
-    if (isa == ::sinkhole::dem::KernelIsa::avx2) return name##_avx2(std::forward<A>(a)...);                         \
-    name##_compiled(std::forward<A>(a)...);                                                                         \
+#define SINKHOLE_DEM_ISA_VARIANTS_OF(name, body, compiled_attributes, ...)                                             \
+  template <class... A>                                                                                                \
+  __attribute__((noinline)) compiled_attributes static decltype(auto) name##_compiled(A&&... a) {                      \
+    return body(std::forward<A>(a)...);                                                                                \
+  }                                                                                                                    \
+  template <class... A>                                                                                                \
+  __attribute__((noinline, target("avx2"), optimize("fp-contract=off" __VA_OPT__(, ) __VA_ARGS__))) static             \
+      decltype(auto) name##_avx2(A&&... a) {                                                                           \
+    return body(std::forward<A>(a)...);                                                                                \
+  }                                                                                                                    \
+  template <class... A>                                                                                                \
+  __attribute__((noinline, target("avx512f,avx512dq,avx512vl,avx512bw"),                                               \
+                 optimize("fp-contract=off" __VA_OPT__(, ) __VA_ARGS__))) static decltype(auto)                        \
+      name##_avx512(A&&... a) {                                                                                        \
+    return body(std::forward<A>(a)...);                                                                                \
+  }                                                                                                                    \
+  template <class... A>                                                                                                \
+  static decltype(auto) name(::sinkhole::dem::KernelIsa isa, A&&... a) {                                               \
+    if (isa == ::sinkhole::dem::KernelIsa::avx512) return name##_avx512(std::forward<A>(a)...);                        \
+    if (isa == ::sinkhole::dem::KernelIsa::avx2) return name##_avx2(std::forward<A>(a)...);                            \
+    return name##_compiled(std::forward<A>(a)...);                                                                     \
   }
 #else
-#define SINKHOLE_DEM_ISA_VARIANTS_OF(name, body, compiled_attributes, ...)                                          \
-  template <class... A>                                                                                             \
-  __attribute__((noinline)) compiled_attributes static void name##_compiled(A&&... a) {                            \
-    body(std::forward<A>(a)...);                                                                                    \
-  }                                                                                                                 \
-  template <class... A>                                                                                             \
-  static void name(::sinkhole::dem::KernelIsa, A&&... a) {                                                          \
-    name##_compiled(std::forward<A>(a)...);                                                                         \
+#define SINKHOLE_DEM_ISA_VARIANTS_OF(name, body, compiled_attributes, ...)                                             \
+  template <class... A>                                                                                                \
+  __attribute__((noinline)) compiled_attributes static decltype(auto) name##_compiled(A&&... a) {                      \
+    return body(std::forward<A>(a)...);                                                                                \
+  }                                                                                                                    \
+  template <class... A>                                                                                                \
+  static decltype(auto) name(::sinkhole::dem::KernelIsa, A&&... a) {                                                   \
+    return name##_compiled(std::forward<A>(a)...);                                                                     \
   }
 #endif
