@@ -82,12 +82,14 @@ inline KernelIsa active_kernel_isa() {
 // optimize("fp-contract=off", variant_optimize...) (variant_optimize: the body's own optimize
 // settings, which an inlined body must share) and never with `arch=`, so that small inline
 // callees are still inlined into them.
-#if SINKHOLE_DEM_ISA_VARIANTS
-#define SINKHOLE_DEM_ISA_VARIANTS_OF(name, body, compiled_attributes, ...)                                             \
+#define SINKHOLE_DEM_ISA_COMPILED(name, body, compiled_attributes)                                                     \
   template <class... A>                                                                                                \
   __attribute__((noinline)) compiled_attributes static decltype(auto) name##_compiled(A&&... a) {                      \
     return body(std::forward<A>(a)...);                                                                                \
-  }                                                                                                                    \
+  }
+#if SINKHOLE_DEM_ISA_VARIANTS
+#define SINKHOLE_DEM_ISA_VARIANTS_OF(name, body, compiled_attributes, ...)                                             \
+  SINKHOLE_DEM_ISA_COMPILED(name, body, compiled_attributes)                                                           \
   template <class... A>                                                                                                \
   __attribute__((noinline, target("avx2"), optimize("fp-contract=off" __VA_OPT__(, ) __VA_ARGS__))) static             \
       decltype(auto) name##_avx2(A&&... a) {                                                                           \
@@ -107,10 +109,7 @@ inline KernelIsa active_kernel_isa() {
   }
 #else
 #define SINKHOLE_DEM_ISA_VARIANTS_OF(name, body, compiled_attributes, ...)                                             \
-  template <class... A>                                                                                                \
-  __attribute__((noinline)) compiled_attributes static decltype(auto) name##_compiled(A&&... a) {                      \
-    return body(std::forward<A>(a)...);                                                                                \
-  }                                                                                                                    \
+  SINKHOLE_DEM_ISA_COMPILED(name, body, compiled_attributes)                                                           \
   template <class... A>                                                                                                \
   static decltype(auto) name(::sinkhole::dem::KernelIsa, A&&... a) {                                                   \
     return name##_compiled(std::forward<A>(a)...);                                                                     \
