@@ -272,7 +272,8 @@ int variants_differing_from_compiled() {
         for (std::uint32_t c = 0; c < reference.count; ++c) {
           ++compared;
           for (int a = 0; a < Dim; ++a)
-            differ += (reference.force[a][c] != variant.force[a][c]) + (reference.history[a][c] != variant.history[a][c]);
+            differ += (reference.force[a][c] != variant.force[a][c]) +
+                      (reference.history[a][c] != variant.history[a][c]);
           for (int a = 0; a < ContactBatch<Dim>::spin_dim; ++a)
             differ += (reference.torque_i[a][c] != variant.torque_i[a][c]) +
                       (reference.torque_j[a][c] != variant.torque_j[a][c]);

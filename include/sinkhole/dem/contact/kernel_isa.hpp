@@ -1,8 +1,9 @@
 #pragma once
-// The instruction set the contact batch kernel (linear_batch.hpp) runs with. A build for the
-// x86-64 baseline (the default: SSE2) also compiles the kernel for AVX2 and for AVX-512 and
-// picks, once per process, the widest one the CPU runs; a build for a CPU that has those already
-// (-march=native on an AVX-512 machine) holds its own code only. The variants contract no
+// The instruction set the contact batch kernel (linear_batch.hpp) and the local damping pass
+// (System::damp_components) run with. A build for the x86-64 baseline (the default: SSE2) also
+// compiles them for AVX2 and for AVX-512 and picks, once per process, the widest the CPU runs;
+// a build for a CPU that has those already (-march=native on an AVX-512 machine) holds its own
+// code only. The variants contract no
 // multiply-add (there is no FMA in SSE2): every variant gives the baseline's bits, so a default
 // build's trajectories do not depend on the machine (tests/dem/test_linear_batch.cpp checks it).
 // SINKHOLE_KERNEL_ISA=compiled|avx2|avx512 picks a variant by hand (A/B timing, tests).

@@ -199,9 +199,15 @@ struct GatheredContacts {
   SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double d(int a, std::uint32_t c) const {
     return minimum_image_select(X[Dim * i(c) + a] - X[Dim * j(c) + a], per[a], half[a]);
   }
-  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double dv(int a, std::uint32_t c) const { return V[Dim * i(c) + a] - V[Dim * j(c) + a]; }
-  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double spin(int a, std::uint32_t c) const { return ri(c) * W[S * i(c) + a] + rj(c) * W[S * j(c) + a]; }
-  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double hist(int a, std::uint32_t c) const { return H[Dim * batch.q[c] + a]; }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double dv(int a, std::uint32_t c) const {
+    return V[Dim * i(c) + a] - V[Dim * j(c) + a];
+  }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double spin(int a, std::uint32_t c) const {
+    return ri(c) * W[S * i(c) + a] + rj(c) * W[S * j(c) + a];
+  }
+  SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double hist(int a, std::uint32_t c) const {
+    return H[Dim * batch.q[c] + a];
+  }
   SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double ri(std::uint32_t c) const { return R[i(c)]; }
   SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double rj(std::uint32_t c) const { return R[j(c)]; }
   SINKHOLE_DEM_INLINE SINKHOLE_DEM_NOTRAP double imsum(std::uint32_t c) const { return IM[i(c)] + IM[j(c)]; }
