@@ -4,7 +4,9 @@
 // particle_steps_per_cpu_s (per CPU second of the whole process, all threads: on a loaded
 // machine the wall figure measures the load, this one the code), bytes_per_grain (grain +
 // neighbour + contact storage / N), contact_change (the contact count's relative change over the
-// timed steps). The label names the contact kernel's instruction set (kernel_isa.hpp;
+// timed steps), imbalance and waiting (the step's per-thread timing, dem/step_timing.hpp: the
+// busiest thread's work over the mean's, minus 1, and the share of the threads' time in the
+// contact region spent waiting). The label names the contact kernel's instruction set (kernel_isa.hpp;
 // SINKHOLE_KERNEL_ISA picks one).
 #include <benchmark/benchmark.h>
 
@@ -28,7 +30,12 @@ static void BM_Step(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   auto sys = bench::settled_packing<Dim>(n, threads, Wedge);
+  auto settings = sys.settings();
+  settings.time_phases = true;  // a dozen clock reads a thread and step (step_timing.hpp)
+  sys.set_settings(settings);
   dem::Gravity<Dim> g;
+  sys.step(g);  // the rebuild set_settings asks for, outside the timed loop
+  sys.reset_step_timing();
   const std::size_t builds0 = sys.neighbor_list().build_count();
   const auto contacts0 = static_cast<double>(sys.contact_count());
   const double cpu0 = process_cpu_seconds();
@@ -47,6 +54,9 @@ static void BM_Step(benchmark::State& state) {
   state.counters["contact_change"] = static_cast<double>(sys.contact_count()) / contacts0 - 1.0;
   state.counters["pairs_per_grain"] =
       static_cast<double>(sys.neighbor_list().pair_count()) / static_cast<double>(n);
+  const dem::StepTiming& timing = sys.step_timing();
+  state.counters["imbalance"] = timing.imbalance();  // the busiest thread's work / the mean's - 1
+  state.counters["waiting"] = timing.wait_share();   // the threads' share of the region spent waiting
   state.counters["rebuilds"] = static_cast<double>(sys.neighbor_list().build_count() - builds0);
   if constexpr (Wedge)
     state.counters["wedge_pairs_per_grain"] =

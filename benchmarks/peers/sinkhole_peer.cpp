@@ -7,7 +7,9 @@
 // and for a scene with an orifice the samples "<step> <time> <grains> <KE> <top> <discharged kg>".
 //
 // Usage: sinkhole_peer --scene scenes/s1.toml --data s1_packed.data [--steps N] [--threads P]
-//                      [--every K]
+//                      [--every K] [--timing]
+// --timing prints where the steps' time went, per thread and phase (dem/step_timing.hpp), after
+// the loop time.
 // Physics (the peers' README): linear springs kn = kt, Coulomb mu for grains and walls, normal and
 // tangential dashpots gamma * m_eff, gravity along the last axis, velocity Verlet, Verlet skin
 // with a rebuild when a grain has moved more than skin/2 (checked every step). No PFC local
@@ -93,6 +95,7 @@ struct Options {
   long steps = -1;
   int threads = 1;
   long every = -1;
+  bool timing = false;
 };
 
 Options parse_args(int argc, char** argv) {
@@ -108,10 +111,11 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--steps") o.steps = std::stol(value());
     else if (a == "--threads") o.threads = std::stoi(value());
     else if (a == "--every") o.every = std::stol(value());
+    else if (a == "--timing") o.timing = true;
     else throw Error("unknown option '" + a + "' (see the header of sinkhole_peer.cpp)");
   }
   require(!o.scene.empty() && !o.data.empty(), "usage: sinkhole_peer --scene FILE.toml --data FILE.data "
-                                               "[--steps N] [--threads P] [--every K]");
+                                               "[--steps N] [--threads P] [--every K] [--timing]");
   require(o.threads >= 1, "--threads must be at least 1");
   return o;
 }
@@ -136,6 +140,7 @@ int run(const Scene& s, const Options& o) {
   settings.local_damping = 0.0;
   settings.integrator = dem::Integrator::velocity_verlet;
   settings.threads = o.threads;
+  settings.time_phases = o.timing;
   // "floor": periodic along the horizontal axes over the data box (as `boundary p p f`)
   const bool periodic_sides = s.walls == "floor";
   const double hi[3] = {data.xhi, data.yhi, data.zhi};
@@ -224,6 +229,7 @@ int run(const Scene& s, const Options& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("Loop time of %.6g on %d procs for %ld steps with %zu atoms\n", seconds, sys.threads(),
               steps, data.size());
+  if (o.timing) std::printf("%s", sys.step_timing().table().c_str());
   std::printf("neighbour builds %zu, pairs in list %zu, contacts %zu\n",
               sys.neighbor_list().build_count(), sys.neighbor_list().pair_count(), sys.contact_count());
   std::printf("contact kernel %s\n", dem::kernel_isa_name(sys.kernel_isa()));

@@ -8,6 +8,7 @@
 #include "dem/neighbor/cell_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/spin.hpp"
+#include "dem/step_timing.hpp"
 #include "dem/system.hpp"
 #include "dem/timestep.hpp"
 #include "dem/walls/wall.hpp"

@@ -15,8 +15,9 @@ namespace {
 
 template <int Dim>
 System<Dim> agitated_bed(int threads, bool periodic_vertical, bool track_energy, double skin = 0.15e-3,
-                         bool one_region_step = true) {
+                         bool one_region_step = true, bool time_phases = false) {
   SystemSettings s;
+  s.time_phases = time_phases;
   s.threads = threads;
   s.skin = skin;
   s.one_region_step = one_region_step;
@@ -123,8 +124,63 @@ void check_one_region_step_matches_separate_phases() {
   }
 }
 
+// Timing the phases (dem/step_timing.hpp) reads clocks only: the same bits; and its books add
+// up -- each thread's phases sum to the contact regions' wall time, the regions and the
+// rebuilds fit inside the steps, and a thread works in every step.
+template <int Dim>
+void check_phase_timing(int threads) {
+  auto plain = agitated_bed<Dim>(threads, false, false);
+  auto timed = agitated_bed<Dim>(threads, false, false, 0.15e-3, true, true);
+  Gravity<Dim> g;
+  const int steps = 120;
+  for (int k = 0; k < steps; ++k) {
+    if (k % 40 == 39) {
+      plain.request_rebuild();
+      timed.request_rebuild();
+    }
+    plain.step(g);
+    timed.step(g);
+  }
+  CHECK(bit_equal(plain.particles().position, timed.particles().position));
+  CHECK(bit_equal(plain.particles().velocity, timed.particles().velocity));
+  CHECK(plain.step_timing().steps == 0);  // off by default: nothing booked
+  CHECK(plain.step_timing().threads.empty());
+  const StepTiming& t = timed.step_timing();
+  CHECK(t.steps == static_cast<std::size_t>(steps));
+  REQUIRE(t.threads.size() == static_cast<std::size_t>(threads));
+  CHECK(t.region_seconds > 0.0);
+  CHECK(t.neighbour_seconds > 0.0);  // the requested rebuilds
+  CHECK(t.region_seconds + t.neighbour_seconds <= t.step_seconds);
+  for (const auto& th : t.threads) {
+    double sum = 0.0;
+    for (const double s : th.seconds) {
+      CHECK(s >= 0.0);
+      sum += s;
+    }
+    CHECK(sum == doctest::Approx(t.region_seconds).epsilon(1e-9));
+    CHECK(th.seconds[phase_pairs] > 0.0);
+    CHECK(th.seconds[phase_drift] > 0.0);  // the one-region step drifts inside the region
+  }
+  CHECK(t.imbalance() >= 0.0);
+  CHECK(t.wait_share() >= 0.0);
+  CHECK(t.wait_share() < 1.0);
+  if (threads == 1) {
+    CHECK(t.imbalance() == 0.0);
+    CHECK(t.threads[0].seconds[phase_colour_wait] < 0.1 * t.threads[0].seconds[phase_pairs]);  // no one to wait for
+  }
+  const std::string table = t.table();
+  for (const char* name : step_phase_names) CHECK(table.find(name) != std::string::npos);
+  timed.reset_step_timing();
+  CHECK(timed.step_timing().steps == 0);
+}
+
 }  // namespace
 
+TEST_CASE("phase_timing_leaves_the_bits_alone_and_its_books_add_up") {
+  check_phase_timing<3>(2);
+  check_phase_timing<3>(1);
+  check_phase_timing<2>(2);
+}
 TEST_CASE("a_step_in_one_parallel_region_gives_the_bits_of_the_separate_phases") {
   check_one_region_step_matches_separate_phases<3>();
   check_one_region_step_matches_separate_phases<2>();

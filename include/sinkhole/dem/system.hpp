@@ -46,6 +46,7 @@
 #include "erosion.hpp"
 #include "neighbor/cell_list.hpp"
 #include "particles.hpp"
+#include "step_timing.hpp"
 #include "timestep.hpp"
 #include "walls/wall_set.hpp"
 
@@ -62,6 +63,7 @@ struct SystemSettings {
   int threads = 0;                             // OpenMP threads; 0 = omp_get_max_threads()
   bool one_region_step = true;                 // a Verlet step's phases in one parallel region where
                                                // possible (same bits; false: separate phases)
+  bool time_phases = false;                    // record where the step's time goes (step_timing())
 };
 
 template <int Dim, class Law = LinearLaw<Dim>>
@@ -174,6 +176,7 @@ public:
   /// One time step with the given effects (see effects.hpp).
   template <class... Effects>
   void step(Effects&&... effects) {
+    const double t_begin = settings_.time_phases ? StepTiming::now() : 0.0;
     if (dt_ <= 0.0) set_time_step(auto_time_step());
     if (!dt_checked_) check_dt();
     if (settings_.integrator == Integrator::velocity_verlet) {
@@ -216,6 +219,10 @@ public:
     }
     erode();
     (post_step_one(effects), ...);
+    if (settings_.time_phases) {
+      timing_.step_seconds += StepTiming::now() - t_begin;
+      ++timing_.steps;
+    }
   }
 
   template <class... Effects>
@@ -251,6 +258,12 @@ public:
     return e;
   }
   void reset_energy_ledger() { ledger_ = Energy{}; }
+
+  // ---- timing ----
+  /// Where the steps' wall time went since the last reset, per thread and phase (with
+  /// settings.time_phases; step_timing.hpp).
+  const StepTiming& step_timing() const { return timing_; }
+  void reset_step_timing() { timing_ = StepTiming{}; }
 
   // ---- neighbour list ----
   const NeighborList<Dim, History>& neighbor_list() const { return nl_; }
@@ -336,6 +349,7 @@ private:
   std::vector<ErosionEvent<Dim>> erosion_log_;
   ErosionHandler erosion_handler_;
   std::string pending_error_;
+  StepTiming timing_;
 
   std::size_t blocks() const { return (p_.size() + block - 1) / block; }
   // The grain range of one iteration of a per-grain parallel loop: the fixed blocks when the loop
@@ -384,7 +398,9 @@ private:
   void rebuild_if_needed(bool force) {
     const double h = 0.5 * settings_.skin;
     if (force || dirty_ || nl_.reference_position.size() != p_.size() || max_disp2_ > h * h) {
+      const double t0 = settings_.time_phases ? StepTiming::now() : 0.0;
       nl_.build(p_, domain_, walls_, settings_.skin);
+      if (settings_.time_phases) timing_.neighbour_seconds += StepTiming::now() - t0;
       dirty_ = false;
       max_disp2_ = 0.0;
     }
@@ -563,9 +579,10 @@ private:
 
   // A Verlet step's phases after the drift in one parallel region: each thread zeroes the
   // forces of its grain share (with KickDrift: first kicks and drifts it, kick_drift), runs its
-  // slabs, then its share's wall rows and closing kick (finish<true, false>; a wall row and the
-  // kick touch only their own grain, so after the barrier that ends the slabs no thread waits
-  // for another): per step three fork/joins and a barrier fewer than the separate phases, with
+  // slabs, then its share of the wall rows and closing kick (finish<true, false>; a wall row and
+  // the kick touch only their own grain, so after the barrier that ends the slabs no thread waits
+  // for another; the share is one of equal cost, wall_share_start, as the floor's grains have
+  // the wall rows): per step three fork/joins and a barrier fewer than the separate phases, with
   // the same operations per grain in the same order (the same bits). With KickDrift, false when
   // the drift calls for a neighbour rebuild before the forces (then not computed).
   template <bool KickDrift, class... Effects>
@@ -652,6 +669,10 @@ private:
     if (slab_done_.flags.size() != slabs) slab_done_.flags = std::vector<std::atomic<std::uint64_t>>(slabs);
     if (slab_stage_in_sort_.size() != slabs) slab_stage_in_sort_.assign(slabs, 0);
     const std::uint64_t epoch = ++contact_epoch_;
+    const bool timed = settings_.time_phases;
+    if (timed && timing_.threads.size() < static_cast<std::size_t>(threads_))
+      timing_.threads.resize(static_cast<std::size_t>(threads_));
+    const double region_begin = timed ? StepTiming::now() : 0.0;
     SINKHOLE_DEM_OMP(omp parallel num_threads(threads_) if(par))
     {
 #ifdef _OPENMP
@@ -660,15 +681,19 @@ private:
       const std::size_t T = 1, me = 0;
 #endif
       const std::size_t share = (n + T - 1) / T, lo = std::min(n, me * share), hi = std::min(n, lo + share);
+      PhaseClock clock(timed ? &timing_.threads[me] : nullptr);
       bool proceed = true;
       if constexpr (fused) {
         phases->head(lo, hi, me);
+        clock.lap(phase_drift);
         SINKHOLE_DEM_OMP(omp barrier)
+        clock.lap(phase_barrier_wait);
         proceed = phases->proceed();
       }
       if (proceed) {
         for (const std::size_t s : slab_schedule(T, me, owner)) {
           wait_for_lower_colours(s, epoch);
+          clock.lap(phase_colour_wait);
           EnergyTally dummy;
           EnergyTally& tally = Track ? slab_tally_[s] : dummy;
           if constexpr (!Track && batchable_law<Law>) {
@@ -682,13 +707,16 @@ private:
           } else
             pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
           slab_done_.flags[s].store(epoch, std::memory_order_release);
+          clock.lap(phase_pairs);
         }
         SINKHOLE_DEM_OMP(omp barrier)  // the wall rows touch the grains of every slab
+        clock.lap(phase_barrier_wait);
         if constexpr (fused) {
-          phases->tail(lo, hi);
+          phases->tail(wall_share_start(me, T, tail_per_grain), wall_share_start(me + 1, T, tail_per_grain));
         } else if (!walls_.empty() && !Track) {  // shares of equal wall-candidate count (the floor's grains have most)
           EnergyTally dummy;
-          wall_rows<Track>(wall_share_start(me, T), wall_share_start(me + 1, T), dt, dummy);
+          const double w = wall_rows_per_grain;
+          wall_rows<Track>(wall_share_start(me, T, w), wall_share_start(me + 1, T, w), dt, dummy);
         } else if (!walls_.empty()) {
           SINKHOLE_DEM_OMP(omp for schedule(static))
           for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
@@ -698,6 +726,15 @@ private:
             wall_rows<Track>(first, std::min(n, first + bs), dt, tally);
           }
         }
+        clock.lap(phase_walls_kick);
+      }
+    }
+    if (timed) {  // each thread's rest of the region: starting, and waiting at its end
+      const double region = StepTiming::now() - region_begin;
+      timing_.region_seconds += region;
+      for (auto& t : timing_.threads) {
+        t.seconds[phase_fork_join] += std::max(0.0, region - t.in_region);
+        t.in_region = 0.0;
       }
     }
     if constexpr (Track) {
@@ -735,12 +772,16 @@ private:
       }
     }
   }
-  // The first grain of thread k's share of the wall rows: equal shares of wall candidates plus
-  // a tenth of one per grain (a row without candidates costs two loads).
-  std::size_t wall_share_start(std::size_t k, std::size_t T) const {
+  // The first grain of thread k's share of a loop over the grains that costs one per wall
+  // candidate and per_grain per grain: the wall rows alone (wall_rows_per_grain: a row without
+  // candidates costs two loads) or the fused step's tail, wall rows and closing kick
+  // (tail_per_grain; measured on BM_Step's bed, a floor under 1e4 grains: 9 ns a grain, 21 ns a
+  // candidate).
+  static constexpr double wall_rows_per_grain = 0.1, tail_per_grain = 0.4;
+  std::size_t wall_share_start(std::size_t k, std::size_t T, double per_grain) const {
     const std::size_t n = p_.size();
     if (k >= T) return n;
-    const double per_grain = 0.1, target = (nl_.wall_offset[n] + per_grain * n) * static_cast<double>(k) / T;
+    const double target = (nl_.wall_offset[n] + per_grain * n) * static_cast<double>(k) / T;
     std::size_t lo = 0, hi = n;  // the first i with wall_offset[i] + per_grain i >= target
     while (lo < hi) {
       const std::size_t mid = (lo + hi) / 2;
