@@ -25,13 +25,14 @@ double process_cpu_seconds() {
 }
 }  // namespace
 
-template <int Dim, bool Wedge = false>
+template <int Dim, bool Wedge = false, bool Balance = true>
 static void BM_Step(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   auto sys = bench::settled_packing<Dim>(n, threads, Wedge);
   auto settings = sys.settings();
   settings.time_phases = true;  // a dozen clock reads a thread and step (step_timing.hpp)
+  settings.balance_threads = Balance;
   sys.set_settings(settings);
   dem::Gravity<Dim> g;
   sys.step(g);  // the rebuild set_settings asks for, outside the timed loop
@@ -67,6 +68,13 @@ static void BM_StepWedge(benchmark::State& state) {
   BM_Step<Dim, true>(state);
 }
 
+// The threads' shares fixed and equal (SystemSettings::balance_threads off): what the balancing
+// of thread_balance.hpp gains, or costs, against it.
+template <int Dim>
+static void BM_StepFixedShares(benchmark::State& state) {
+  BM_Step<Dim, false, false>(state);
+}
+
 template <int Dim>
 static void BM_Rebuild(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
@@ -87,6 +95,7 @@ static void BM_Rebuild(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_Step, 2) SINKHOLE_DEM_ARGS;
 BENCHMARK_TEMPLATE(BM_Step, 3) SINKHOLE_DEM_ARGS;
+BENCHMARK_TEMPLATE(BM_StepFixedShares, 3)->Args({10000, 2})->Args({100000, 2})->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_StepWedge, 3)->Args({10000, 1})->Args({10000, 2})->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_Rebuild, 2) SINKHOLE_DEM_ARGS;
 BENCHMARK_TEMPLATE(BM_Rebuild, 3) SINKHOLE_DEM_ARGS;

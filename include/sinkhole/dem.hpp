@@ -9,6 +9,7 @@
 #include "dem/particles.hpp"
 #include "dem/spin.hpp"
 #include "dem/step_timing.hpp"
+#include "dem/thread_balance.hpp"
 #include "dem/system.hpp"
 #include "dem/timestep.hpp"
 #include "dem/walls/wall.hpp"

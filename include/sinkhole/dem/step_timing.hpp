@@ -130,12 +130,14 @@ struct StepTiming {
   }
 };
 
-/// A thread's lap clock in a region: lap(p) books the time since the previous lap to phase p.
-/// With a null target it reads no clock.
+/// A thread's lap clock in a region: the target, cleared, receives the region's phase times;
+/// lap(p) books the time since the previous lap to phase p. With a null target it reads no clock.
 class PhaseClock {
 public:
   explicit PhaseClock(ThreadPhaseTimes* target) : t_(target) {
-    if (t_) start_ = last_ = StepTiming::now();
+    if (!t_) return;
+    *t_ = ThreadPhaseTimes{};
+    start_ = last_ = StepTiming::now();
   }
   void lap(StepPhase p) {
     if (!t_) return;

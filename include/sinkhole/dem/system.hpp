@@ -47,6 +47,7 @@
 #include "neighbor/cell_list.hpp"
 #include "particles.hpp"
 #include "step_timing.hpp"
+#include "thread_balance.hpp"
 #include "timestep.hpp"
 #include "walls/wall_set.hpp"
 
@@ -64,6 +65,8 @@ struct SystemSettings {
   bool one_region_step = true;                 // a Verlet step's phases in one parallel region where
                                                // possible (same bits; false: separate phases)
   bool time_phases = false;                    // record where the step's time goes (step_timing())
+  bool balance_threads = true;                 // move the threads' shares toward equal measured time
+                                               // (thread_balance.hpp; the same bits)
 };
 
 template <int Dim, class Law = LinearLaw<Dim>>
@@ -259,6 +262,16 @@ public:
   }
   void reset_energy_ledger() { ledger_ = Energy{}; }
 
+  // ---- threads ----
+  /// The threads' current shares of the drift, the slabs and the closing kick (balance_threads;
+  /// thread_balance.hpp), for diagnostics and tests.
+  struct Shares {
+    const ThreadShares& drift;
+    const ThreadShares& slabs;
+    const ThreadShares& tail;
+  };
+  Shares thread_shares() const { return {drift_shares_, slab_shares_, tail_shares_}; }
+
   // ---- timing ----
   /// Where the steps' wall time went since the last reset, per thread and phase (with
   /// settings.time_phases; step_timing.hpp).
@@ -350,6 +363,14 @@ private:
   ErosionHandler erosion_handler_;
   std::string pending_error_;
   StepTiming timing_;
+  // per thread: this contact region's phase times (with time_phases or balance_threads)
+  std::vector<ThreadPhaseTimes> lap_;
+  // the threads' shares of the drift, the slabs and the closing kick (balance_threads), and the
+  // phase times they are rebalanced from, summed over balance_window regions
+  ThreadShares drift_shares_, slab_shares_, tail_shares_;
+  std::vector<ThreadPhaseTimes> balance_sum_;
+  std::size_t balance_regions_ = 0;
+  static constexpr std::size_t balance_window = 16;
 
   std::size_t blocks() const { return (p_.size() + block - 1) / block; }
   // The grain range of one iteration of a per-grain parallel loop: the fixed blocks when the loop
@@ -658,21 +679,33 @@ private:
     std::vector<EnergyTally> wall_tally;
     if constexpr (Track) wall_tally.assign(nb, EnergyTally{});
     const bool par = threads_ > 1 && n > parallel_threshold;
+    const std::size_t team = par ? static_cast<std::size_t>(threads_) : 1;
+    const bool timed = settings_.time_phases, balancing = settings_.balance_threads && par;
+    if (balancing && slab_shares_.threads() != team) {
+      for (ThreadShares* sh : {&drift_shares_, &slab_shares_, &tail_shares_}) sh->reset(team);
+      balance_sum_.assign(team, ThreadPhaseTimes{});
+      balance_regions_ = 0;
+    }
     // A slab belongs to the thread whose share of the grain index range holds its middle grain:
-    // the same contiguous shares the per-grain loops' static schedules give each thread, so a
-    // grain's force is summed, kicked and drifted on one core (no cache lines moving between cores
-    // from phase to phase; a dynamic schedule made two threads 1.1x on guo-run4).
-    const auto owner = [&](std::size_t s, std::size_t T) {
+    // contiguous shares as the per-grain loops' (equal, or with balance_threads the balanced
+    // ones of slab_shares_), so a grain's force is summed, kicked and drifted on one core (no
+    // cache lines moving between cores from phase to phase; a dynamic schedule made two threads
+    // 1.1x on guo-run4).
+    const auto owner = [&](std::size_t s, std::size_t T) -> std::size_t {
       const std::size_t mid = (static_cast<std::size_t>(nl_.slab_start[s]) + nl_.slab_start[s + 1]) / 2;
+      if (balancing && T == slab_shares_.threads()) {
+        std::size_t k = 0;
+        while (k + 1 < T && mid >= slab_shares_.start(k + 1, n)) ++k;
+        return k;
+      }
       return n ? std::min(T - 1, mid * T / n) : 0;
     };
     if (slab_done_.flags.size() != slabs) slab_done_.flags = std::vector<std::atomic<std::uint64_t>>(slabs);
     if (slab_stage_in_sort_.size() != slabs) slab_stage_in_sort_.assign(slabs, 0);
     const std::uint64_t epoch = ++contact_epoch_;
-    const bool timed = settings_.time_phases;
-    if (timed && timing_.threads.size() < static_cast<std::size_t>(threads_))
-      timing_.threads.resize(static_cast<std::size_t>(threads_));
-    const double region_begin = timed ? StepTiming::now() : 0.0;
+    const bool clocked = timed || balancing;
+    if (clocked && lap_.size() < team) lap_.resize(team);
+    const double region_begin = clocked ? StepTiming::now() : 0.0;
     SINKHOLE_DEM_OMP(omp parallel num_threads(threads_) if(par))
     {
 #ifdef _OPENMP
@@ -680,8 +713,11 @@ private:
 #else
       const std::size_t T = 1, me = 0;
 #endif
-      const std::size_t share = (n + T - 1) / T, lo = std::min(n, me * share), hi = std::min(n, lo + share);
-      PhaseClock clock(timed ? &timing_.threads[me] : nullptr);
+      const bool cut = balancing && T == drift_shares_.threads();  // else equal shares
+      const std::size_t share = (n + T - 1) / T;
+      const std::size_t lo = cut ? drift_shares_.start(me, n) : std::min(n, me * share);
+      const std::size_t hi = cut ? drift_shares_.start(me + 1, n) : std::min(n, lo + share);
+      PhaseClock clock(clocked && me < lap_.size() ? &lap_[me] : nullptr);
       bool proceed = true;
       if constexpr (fused) {
         phases->head(lo, hi, me);
@@ -709,34 +745,31 @@ private:
           slab_done_.flags[s].store(epoch, std::memory_order_release);
           clock.lap(phase_pairs);
         }
-        SINKHOLE_DEM_OMP(omp barrier)  // the wall rows touch the grains of every slab
-        clock.lap(phase_barrier_wait);
-        if constexpr (fused) {
-          phases->tail(wall_share_start(me, T, tail_per_grain), wall_share_start(me + 1, T, tail_per_grain));
-        } else if (!walls_.empty() && !Track) {  // shares of equal wall-candidate count (the floor's grains have most)
-          EnergyTally dummy;
-          const double w = wall_rows_per_grain;
-          wall_rows<Track>(wall_share_start(me, T, w), wall_share_start(me + 1, T, w), dt, dummy);
-        } else if (!walls_.empty()) {
-          SINKHOLE_DEM_OMP(omp for schedule(static))
-          for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
+        if constexpr (fused) {  // no barrier: each piece of the share once its grains' rows are done
+          const auto at = [&](std::size_t k) { return cut ? tail_shares_.cut[k] : static_cast<double>(k) / T; };
+          when_grains_complete(wall_share_start(at(me), tail_per_grain), wall_share_start(at(me + 1), tail_per_grain),
+                               epoch, clock, [&](std::size_t a, std::size_t b) { phases->tail(a, b); });
+        } else {
+          SINKHOLE_DEM_OMP(omp barrier)  // the wall rows touch the grains of every slab
+          clock.lap(phase_barrier_wait);
+          if (!walls_.empty() && !Track) {  // shares of equal wall-candidate count (the floor's grains have most)
             EnergyTally dummy;
-            EnergyTally& tally = Track ? wall_tally[static_cast<std::size_t>(b)] : dummy;
-            const std::size_t first = static_cast<std::size_t>(b) * bs;
-            wall_rows<Track>(first, std::min(n, first + bs), dt, tally);
+            const double w = wall_rows_per_grain, tt = static_cast<double>(T);
+            wall_rows<Track>(wall_share_start(me / tt, w), wall_share_start((me + 1) / tt, w), dt, dummy);
+          } else if (!walls_.empty()) {
+            SINKHOLE_DEM_OMP(omp for schedule(static))
+            for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
+              EnergyTally dummy;
+              EnergyTally& tally = Track ? wall_tally[static_cast<std::size_t>(b)] : dummy;
+              const std::size_t first = static_cast<std::size_t>(b) * bs;
+              wall_rows<Track>(first, std::min(n, first + bs), dt, tally);
+            }
           }
         }
         clock.lap(phase_walls_kick);
       }
     }
-    if (timed) {  // each thread's rest of the region: starting, and waiting at its end
-      const double region = StepTiming::now() - region_begin;
-      timing_.region_seconds += region;
-      for (auto& t : timing_.threads) {
-        t.seconds[phase_fork_join] += std::max(0.0, region - t.in_region);
-        t.in_region = 0.0;
-      }
-    }
+    if (clocked) book_region(StepTiming::now() - region_begin, team, timed, balancing);
     if constexpr (Track) {
       EnergyTally sum;
       for (const auto& e : slab_tally_) sum += e;
@@ -765,23 +798,55 @@ private:
     const std::size_t shares[4] = {s > 0 ? s - 1 : none, s < last ? s + 1 : none,
                                    wraps && s == 0 ? last : (wraps && s + 2 >= slabs ? 0 : none),
                                    wraps && s == 0 ? last - 1 : none};
-    for (const std::size_t nb : shares) {
-      if (nb == none || nb % colours >= s % colours) continue;
-      for (int spin = 0; slab_done_.flags[nb].load(std::memory_order_acquire) != epoch; ++spin) {
-        if (spin > 1000) std::this_thread::yield();  // another thread holds it (or shares our core)
-      }
+    for (const std::size_t nb : shares)
+      if (nb != none && nb % colours < s % colours) wait_for_slab(nb, epoch);
+  }
+  bool slab_done(std::size_t s, std::uint64_t epoch) const {
+    return slab_done_.flags[s].load(std::memory_order_acquire) == epoch;
+  }
+  void wait_for_slab(std::size_t s, std::uint64_t epoch) const {
+    for (int spin = 0; !slab_done(s, epoch); ++spin) {
+      if (spin > 1000) std::this_thread::yield();  // another thread holds it (or shares our core)
     }
   }
-  // The first grain of thread k's share of a loop over the grains that costs one per wall
-  // candidate and per_grain per grain: the wall rows alone (wall_rows_per_grain: a row without
-  // candidates costs two loads) or the fused step's tail, wall rows and closing kick
+  // Whether the rows that touch the grains of slab s are done this epoch: those of slabs s - 1
+  // and s, and across a periodic vertical side slab 0's for the last slab.
+  bool slab_grains_complete(std::size_t s, std::uint64_t epoch) const {
+    const std::size_t slabs = nl_.slab_start.size() - 1;
+    const bool wraps = nl_.colours == 3 && slabs >= 3;
+    return slab_done(s, epoch) && (s == 0 || slab_done(s - 1, epoch)) && !(wraps && s + 1 == slabs && !slab_done(0, epoch));
+  }
+  // Runs f(lo, hi) over [a, b) cut at slab boundaries, each piece once the rows that touch its
+  // grains are done (slab_grains_complete): first the pieces ready now, then the others as they
+  // become so. In place of a barrier after the slabs, a thread whose share reaches into another's
+  // slabs waits for those only; the time waited is booked as colour wait.
+  template <class F>
+  void when_grains_complete(std::size_t a, std::size_t b, std::uint64_t epoch, PhaseClock& clock, const F& f) const {
+    const auto& start = nl_.slab_start;
+    std::vector<std::size_t> later;  // slabs whose piece waits
+    std::size_t s = static_cast<std::size_t>(std::upper_bound(start.begin(), start.end(), a) - start.begin()) - 1;
+    const auto piece = [&](std::size_t k) { f(std::max<std::size_t>(a, start[k]), std::min<std::size_t>(b, start[k + 1])); };
+    for (; s + 1 < start.size() && start[s] < b; ++s) {
+      if (slab_grains_complete(s, epoch)) piece(s);
+      else later.push_back(s);
+    }
+    for (const std::size_t k : later) {
+      clock.lap(phase_walls_kick);
+      while (!slab_grains_complete(k, epoch)) std::this_thread::yield();
+      clock.lap(phase_colour_wait);
+      piece(k);
+    }
+  }
+  // The first grain of the share that starts at `fraction` of a loop over the grains that costs
+  // one per wall candidate and per_grain per grain: the wall rows alone (wall_rows_per_grain: a
+  // row without candidates costs two loads) or the fused step's tail, wall rows and closing kick
   // (tail_per_grain; measured on BM_Step's bed, a floor under 1e4 grains: 9 ns a grain, 21 ns a
   // candidate).
   static constexpr double wall_rows_per_grain = 0.1, tail_per_grain = 0.4;
-  std::size_t wall_share_start(std::size_t k, std::size_t T, double per_grain) const {
+  std::size_t wall_share_start(double fraction, double per_grain) const {
     const std::size_t n = p_.size();
-    if (k >= T) return n;
-    const double target = (nl_.wall_offset[n] + per_grain * n) * static_cast<double>(k) / T;
+    if (fraction >= 1.0) return n;
+    const double target = (nl_.wall_offset[n] + per_grain * n) * fraction;
     std::size_t lo = 0, hi = n;  // the first i with wall_offset[i] + per_grain i >= target
     while (lo < hi) {
       const std::size_t mid = (lo + hi) / 2;
@@ -789,6 +854,42 @@ private:
       else hi = mid;
     }
     return lo;
+  }
+  // After a contact region of `region` s on `team` threads: each thread's rest of the region
+  // (starting, waiting at its end) into lap_, the region into the step timing, and every
+  // balance_window regions the threads' shares moved toward equal times (thread_balance.hpp).
+  void book_region(double region, std::size_t team, bool timed, bool balancing) {
+    for (std::size_t t = 0; t < team; ++t) lap_[t].seconds[phase_fork_join] = std::max(0.0, region - lap_[t].in_region);
+    if (timed) {
+      if (timing_.threads.size() < static_cast<std::size_t>(threads_)) timing_.threads.resize(static_cast<std::size_t>(threads_));
+      timing_.region_seconds += region;
+      for (std::size_t t = 0; t < timing_.threads.size(); ++t)  // a thread not in the team waited throughout
+        for (int p = 0; p < phase_count; ++p)
+          timing_.threads[t].seconds[p] += t < team ? lap_[t].seconds[p] : (p == phase_fork_join ? region : 0.0);
+    }
+    if (!balancing) return;
+    for (std::size_t t = 0; t < team; ++t)
+      for (int p = 0; p < phase_count; ++p) balance_sum_[t].seconds[p] += lap_[t].seconds[p];
+    if (++balance_regions_ < balance_window) return;
+    const auto seconds_of = [&](StepPhase p) {
+      std::vector<double> s(team);
+      for (std::size_t t = 0; t < team; ++t) s[t] = balance_sum_[t].seconds[p];
+      return s;
+    };
+    std::vector<double> owned(team, 0.0);  // the grain shares the slabs gave each thread
+    const std::size_t slabs = nl_.slab_start.size() - 1, n = p_.size();
+    for (std::size_t s = 0, k = 0; s < slabs; ++s) {
+      const std::size_t mid = (static_cast<std::size_t>(nl_.slab_start[s]) + nl_.slab_start[s + 1]) / 2;
+      while (k + 1 < team && mid >= slab_shares_.start(k + 1, n)) ++k;
+      owned[k] += static_cast<double>(nl_.slab_start[s + 1] - nl_.slab_start[s]) / static_cast<double>(n);
+    }
+    drift_shares_.rebalance(seconds_of(phase_drift));
+    slab_shares_.rebalance(seconds_of(phase_pairs), &owned);
+    // the tail follows the slabs without a barrier: its shares make up for the slabs' imbalance
+    const std::vector<double> pairs = seconds_of(phase_pairs);
+    tail_shares_.rebalance(seconds_of(phase_walls_kick), nullptr, &pairs);
+    balance_sum_.assign(team, ThreadPhaseTimes{});
+    balance_regions_ = 0;
   }
   // Thread me's slabs in the order it processes them: by colour; within colour 0 the slabs next
   // to another thread's first (others wait for them), within higher colours those last (they wait
