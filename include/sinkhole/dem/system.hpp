@@ -375,8 +375,9 @@ private:
   std::size_t blocks() const { return (p_.size() + block - 1) / block; }
   // The grain range of one iteration of a per-grain parallel loop: the fixed blocks when the loop
   // sums energies (deterministic reductions), else one equal share per thread -- the shares of
-  // kick_drift's static schedule and of the contact slabs' owners, so each phase of a step finds
-  // a grain's data in the cache of the core that last wrote it.
+  // kick_drift's static schedule and, until balance_threads moves them, of the contact slabs'
+  // owners, so each phase of a step finds a grain's data in the cache of the core that last
+  // wrote it.
   std::size_t loop_block(bool sums) const {
     const std::size_t n = p_.size(), T = static_cast<std::size_t>(std::max(threads_, 1));
     return sums || T == 1 || n == 0 ? block : (n + T - 1) / T;
@@ -601,9 +602,10 @@ private:
   // A Verlet step's phases after the drift in one parallel region: each thread zeroes the
   // forces of its grain share (with KickDrift: first kicks and drifts it, kick_drift), runs its
   // slabs, then its share of the wall rows and closing kick (finish<true, false>; a wall row and
-  // the kick touch only their own grain, so after the barrier that ends the slabs no thread waits
-  // for another; the share is one of equal cost, wall_share_start, as the floor's grains have
-  // the wall rows): per step three fork/joins and a barrier fewer than the separate phases, with
+  // the kick touch only their own grain, so each piece of the share waits only for the slabs
+  // whose rows touch its grains, when_grains_complete, not for a barrier; the share is one of
+  // equal cost, wall_share_start, as the floor's grains have the wall rows): per step three
+  // fork/joins and two barriers fewer than the separate phases, with
   // the same operations per grain in the same order (the same bits). With KickDrift, false when
   // the drift calls for a neighbour rebuild before the forces (then not computed).
   template <bool KickDrift, class... Effects>
