@@ -4,8 +4,9 @@
 //   sinkhole-run --builtin guo-run4   a built-in reference scene (--list shows them)
 //   options: --until TIME ("0.2" s or "200 ms"), --threads N, --out DIR (default results/<name>/),
 //            --window T0,T1 (averaging window), --resume DIR (continue a killed run), --quiet,
-//            --schema (the key reference as markdown)
-// Outputs (scene/run.hpp): timeseries.csv, summary.json, VTK snapshots, checkpoint.bin.
+//            --timing (the DEM step's time per thread and phase), --schema (the key reference)
+// Outputs (scene/run.hpp): timeseries.csv, summary.json, VTK snapshots, checkpoint.bin
+// (and timing.txt with --timing).
 // Bad input (an unreadable scene file, a missing, unknown or ill-typed key, a geometry that does
 // not fit): one line on stderr naming the key and its line, exit status 2, nothing written.
 #include <CLI/CLI.hpp>
@@ -94,7 +95,7 @@ int main(int argc, char** argv) {
                "the built-in scene 'default'."};
   std::string file, builtin, until, out, window, resume;
   int threads = -1;  // -1: the scene file's run.threads
-  bool quiet = false, list = false, schema = false;
+  bool quiet = false, list = false, schema = false, timing = false;
   app.add_option("scene", file, "scene file (TOML; keys in docs/scenes.md)");
   app.add_option("--builtin", builtin, "a built-in scene (see --list)");
   app.add_option("--until", until, "simulated duration: seconds, or a unit string such as \"200 ms\"");
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
   app.add_option("--window", window, "averaging window T0,T1 (seconds or unit strings)");
   app.add_option("--resume", resume, "continue the run whose files are in this folder");
   app.add_flag("--quiet", quiet, "no progress line");
+  app.add_flag("--timing", timing, "the DEM step's time per thread and phase: a table on stderr and in timing.txt");
   app.add_flag("--list", list, "list the built-in scenes");
   app.add_flag("--schema", schema, "print the scene-file key reference (markdown)");
   try {
@@ -168,6 +170,7 @@ int main(int argc, char** argv) {
     }
     if (!opt.resume) opt.out = out.empty() ? std::filesystem::path("results") / cfg.text("name") : std::filesystem::path(out);
     opt.progress = !quiet;
+    opt.timing = timing;
     const auto& kind = pick(cfg);
     const auto s = kind.run(cfg, text, opt);
     std::printf("%s: %s\n", cfg.text("name").c_str(), cfg.text("description").c_str());

@@ -154,6 +154,30 @@ std::string run_text() {
 
 }  // namespace
 
+TEST_CASE("a_timed_run_writes_its_step_timing_and_the_results_of_an_untimed_one") {
+  const std::string text = run_text();  // sync points every 10 ms: the System is rebuilt there
+  const Config c = scene::load_scene_config(text, "run.toml");
+  scene::RunOptions o;
+  o.progress = false;
+  o.out = fresh_dir("untimed");
+  const auto plain = scene::run_scene<Wet2>(c, text, o);
+  scene::RunOptions t = o;
+  t.out = fresh_dir("timed");
+  t.timing = true;
+  const auto timed = scene::run_scene<Wet2>(c, text, t);
+  CHECK(slurp(o.out / "timeseries.csv") == slurp(t.out / "timeseries.csv"));
+  CHECK(timed.sand_rate == plain.sand_rate);
+  CHECK_FALSE(std::filesystem::exists(o.out / "timing.txt"));
+  const std::string table = slurp(t.out / "timing.txt");
+  for (const char* row : {"DEM step timing", "pairs", "walls + kick", "neighbour", "other"})
+    CHECK_MESSAGE(table.find(row) != std::string::npos, row);
+  // every step of the run is booked, across the Systems rebuilt at the sync points (not only
+  // the last 10 ms)
+  const double dt = Wet2(c).system().time_step();
+  const double steps = std::stod(table.substr(table.find(": ") + 2));
+  CHECK(steps * dt == doctest::Approx(timed.simulated_seconds).epsilon(0.01));
+}
+
 TEST_CASE("docs_scenes_md_lists_the_current_schema") {
   const std::string doc = slurp(std::filesystem::path(SINKHOLE_SOURCE_DIR) / "docs" / "scenes.md");
   const std::string table = scene::schema_markdown(scene::scene_schema());

@@ -87,6 +87,18 @@ struct StepTiming {
       }
     return all > 0.0 ? wait / all : 0.0;
   }
+  /// Adds another record (a run whose System was rebuilt at its sync points).
+  StepTiming& operator+=(const StepTiming& o) {
+    if (threads.size() < o.threads.size()) threads.resize(o.threads.size());
+    for (std::size_t t = 0; t < o.threads.size(); ++t)
+      for (int p = 0; p < phase_count; ++p)
+        threads[t].seconds[static_cast<std::size_t>(p)] += o.threads[t].seconds[static_cast<std::size_t>(p)];
+    region_seconds += o.region_seconds;
+    neighbour_seconds += o.neighbour_seconds;
+    step_seconds += o.step_seconds;
+    steps += o.steps;
+    return *this;
+  }
   /// Step time outside the contact regions and the rebuilds (s).
   double other_seconds() const { return std::max(0.0, step_seconds - region_seconds - neighbour_seconds); }
 

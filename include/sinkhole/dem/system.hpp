@@ -277,6 +277,8 @@ public:
   /// settings.time_phases; step_timing.hpp).
   const StepTiming& step_timing() const { return timing_; }
   void reset_step_timing() { timing_ = StepTiming{}; }
+  /// Switches settings.time_phases alone (set_settings would also ask for a neighbour rebuild).
+  void set_time_phases(bool on) { settings_.time_phases = on; }
 
   // ---- neighbour list ----
   const NeighborList<Dim, History>& neighbor_list() const { return nl_; }
@@ -730,8 +732,7 @@ private:
       }
       if (proceed) {
         for (const std::size_t s : slab_schedule(T, me, owner)) {
-          wait_for_lower_colours(s, epoch);
-          clock.lap(phase_colour_wait);
+          wait_for_lower_colours(s, epoch, clock);
           EnergyTally dummy;
           EnergyTally& tally = Track ? slab_tally_[s] : dummy;
           if constexpr (!Track && batchable_law<Law>) {
@@ -745,8 +746,8 @@ private:
           } else
             pair_rows<Track, Periodic>(nl_.slab_start[s], nl_.slab_start[s + 1], dt, tally);
           slab_done_.flags[s].store(epoch, std::memory_order_release);
-          clock.lap(phase_pairs);
         }
+        clock.lap(phase_pairs);
         if constexpr (fused) {  // no barrier: each piece of the share once its grains' rows are done
           const auto at = [&](std::size_t k) { return cut ? tail_shares_.cut[k] : static_cast<double>(k) / T; };
           when_grains_complete(wall_share_start(at(me), tail_per_grain), wall_share_start(at(me + 1), tail_per_grain),
@@ -793,7 +794,8 @@ private:
   // slabs s and s + 1, slab 0's also the last one across a periodic vertical side
   // (neighbor/cell_list.hpp), so s shares grains with s - 1 and s + 1, and with the wrap slab 0
   // with the last two slabs.
-  void wait_for_lower_colours(std::size_t s, std::uint64_t epoch) const {
+  // A wait that happens is booked as colour wait, the work before it as pairs.
+  void wait_for_lower_colours(std::size_t s, std::uint64_t epoch, PhaseClock& clock) const {
     const std::size_t slabs = nl_.slab_start.size() - 1, colours = static_cast<std::size_t>(nl_.colours);
     const std::size_t last = slabs - 1, none = std::numeric_limits<std::size_t>::max();
     const bool wraps = colours == 3 && slabs >= 3;  // a periodic vertical side
@@ -801,7 +803,11 @@ private:
                                    wraps && s == 0 ? last : (wraps && s + 2 >= slabs ? 0 : none),
                                    wraps && s == 0 ? last - 1 : none};
     for (const std::size_t nb : shares)
-      if (nb != none && nb % colours < s % colours) wait_for_slab(nb, epoch);
+      if (nb != none && nb % colours < s % colours && !slab_done(nb, epoch)) {
+        clock.lap(phase_pairs);
+        wait_for_slab(nb, epoch);
+        clock.lap(phase_colour_wait);
+      }
   }
   bool slab_done(std::size_t s, std::uint64_t epoch) const {
     return slab_done_.flags[s].load(std::memory_order_acquire) == epoch;

@@ -14,7 +14,9 @@
 //   grains_<step>.vtp (+ flow_<step>.vtr with head, porosity, conductivity, q for a wet scene)
 //                   every output.snapshot_every steps, and at the start and the end
 //   checkpoint.bin  the whole state (Scene::save) with the scene file's text
-// and a progress line on stderr (simulated time, wall time, ETA) every few seconds.
+// and a progress line on stderr (simulated time, wall time, ETA) every few seconds; with
+// RunOptions::timing (sinkhole-run --timing) the DEM step's time per thread and phase
+// (dem/step_timing.hpp) as a table on stderr and in timing.txt at the end.
 //
 // Sync points (every output.sync_every of simulated time, at the first step after it where no
 // grain waits for re-insertion): the scene is saved to bytes and rebuilt from them -- the very path
@@ -52,6 +54,7 @@ struct RunOptions {
   double window_end = -1.0;
   bool resume = false;              // continue from out/checkpoint.bin
   double until = -1.0;              // s; >= 0: the duration given on the command line (--until)
+  bool timing = false;              // the DEM step's time per thread and phase: timing.txt, stderr
   /// Called after every sync point with the scene time (tests: stop a run at a given point).
   std::function<bool(double)> stop_after_sync;
 };
@@ -168,10 +171,12 @@ public:
       read_probes();
       scene_ = std::make_unique<SceneT>(cfg_, in);
       in.expect_end();
+      start_timing();
     } else {
       text_ = config_text;
       read_probes();
       scene_ = std::make_unique<SceneT>(cfg_);  // validation and packing: nothing written before
+      start_timing();
       fs::create_directories(opt_.out);
       write_snapshot();
     }
@@ -242,6 +247,12 @@ public:
       std::ofstream(opt_.out / "summary.json") << detail::summary_json(s);
       if (opt_.progress) progress(duration, wall, 0.0);
     }
+    if (opt_.timing) {  // this invocation's steps
+      bank_timing();
+      const std::string table = timing_.table();
+      std::ofstream(opt_.out / "timing.txt") << table;
+      std::fputs(table.c_str(), stderr);
+    }
     return s;
   }
 
@@ -252,6 +263,7 @@ private:
   Config cfg_;
   RunOptions opt_;
   std::unique_ptr<SceneT> scene_;
+  dem::StepTiming timing_;  // with opt_.timing: the steps of the Systems this run rebuilt
   std::string text_;
   double wall_before_ = 0.0;
   // rows: t, sand rate, water rate, level, void depth, max Re, KE, rot. KE, grains, sand vol, water vol,
@@ -410,9 +422,21 @@ private:
       in.read(v); in.read(v); in.read(v); in.read(v);
       for (int k = 0; k < 5; ++k) in.read(x);
     }
+    bank_timing();
     scene_.reset();
     scene_ = std::make_unique<SceneT>(c, in);
     in.expect_end();
+    start_timing();
+  }
+
+  // The System is rebuilt at every sync point: its timing is banked before and restarted after.
+  void start_timing() {
+    if (opt_.timing) scene_->system().set_time_phases(true);
+  }
+  void bank_timing() {
+    if (!opt_.timing) return;
+    timing_ += scene_->system().step_timing();
+    scene_->system().reset_step_timing();
   }
 
   void progress(double duration, double wall, double eta) const {
