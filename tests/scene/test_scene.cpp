@@ -285,6 +285,21 @@ TEST_CASE("a_scene_type_refuses_a_scene_file_that_names_another_drag_closure") {
   }
 }
 
+TEST_CASE("darcy_relative_flux_with_the_forchheimer_law_is_an_error_naming_the_key_and_its_line") {
+  std::string t = small_scene;
+  t += "[darcy]\nrelative_flux = true\nflow_law = \"forchheimer\"\n";
+  const Config c = config(t);
+  try {
+    Wet2 s(c);
+    FAIL("no error");
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    CHECK(m.find("test.toml:") == 0);
+    CHECK(m.find("darcy.relative_flux") != std::string::npos);
+    CHECK(m.find("Darcy's law") != std::string::npos);
+  }
+}
+
 // A bed cut by a plane boundary at a known angle from the defect's wall, supplied grains above it
 // and as a two-grain layer over the untouched rim: the fit gives the boundary's angle, not the rim's.
 TEST_CASE("the_erosion_angle_is_the_slope_of_the_boundary_not_the_rim_of_the_crater") {

@@ -12,7 +12,8 @@
 //    equals the seepage force of the cells exactly (at the exchange; grains that move into an empty
 //    cell between exchanges get gamma_w i V_p / (1 - n)). It does NOT depend on the grain
 //    velocity: it is the quasi-static force of Darcy flow through a bed at rest (the fluid does not
-//    damp grain motion with this closure). In 2D the cell force is gamma_w i V_p / (1 - n_3D) per
+//    damp grain motion with this closure), unless DarcyCouplingSettings::relative_flux writes it on
+//    the flux relative to the grain, gamma_w share V_p (i - n v_p / k(n)). In 2D the cell force is gamma_w i V_p / (1 - n_3D) per
 //    grain (a disk stands for its sphere in a slab; n_3D from the voidage conversion).
 //
 // A velocity closure is the drag only (as Eq. 5.3 of the thesis); DarcyCouplingSettings::

@@ -78,6 +78,12 @@ struct DarcyCouplingSettings {
                                                 // |i| = |q|/k + b|q|^2 (darcy/forchheimer.hpp; d = reynolds_diameter);
                                                 // 0 = Darcy's law, the thesis's Eq. 5.1
   darcy::ForchheimerOptions forchheimer_options{};
+  // Darcy-consistent closure only: Darcy's law on the flux relative to the grain, q - n v_p, so
+  // that the fluid damps grain motion: f_p = gamma_w share V_p (i - n v_p / k(n)), k(n) the
+  // porosity law's (not a sealed or open cell's factor). At rest it is the bed-at-rest force; a
+  // bed sinking through still water settles at v = k (G_s - 1)(1 - n) / n. false: the force of a
+  // bed at rest, whatever the grains' speed (the default; the validations').
+  bool relative_flux = false;
   darcy::PatchId top_patch = -1;                // head patch that follows the water level (-1: none)
   bool track_water_level = false;               // WaterLevel on (needs top_patch >= 0)
   WaterLevelSettings water{};
@@ -110,6 +116,8 @@ struct DarcyCouplingSettings {
     require(reynolds_limit > 0.0, "DarcyCoupling: reynolds_limit must be > 0");
     require(reynolds_diameter >= 0.0, "DarcyCoupling: reynolds_diameter must be >= 0");
     require(forchheimer >= 0.0 && std::isfinite(forchheimer), "DarcyCoupling: forchheimer (Ergun's c_E) must be >= 0");
+    require(!(relative_flux && forchheimer > 0.0),
+            "DarcyCoupling: relative_flux is Darcy's law on the relative flux; it does not combine with the Forchheimer law");
     if (track_water_level) {
       require(top_patch >= 0, "DarcyCoupling: track_water_level needs top_patch (the head patch of the sand surface)");
       water.validate();
@@ -143,6 +151,7 @@ struct ExchangeReport {
   double max_reynolds = 0.0;       // largest pore Re
   std::size_t max_reynolds_cell = 0;
   std::size_t cells_above_re_limit = 0;
+  double max_relaxation_rate = 0.0;  // 1/s, relative_flux: the largest gamma_w share n V_p / (k(n) m_p)
   Vec<3> total_drag = Vec<3>::Zero();      // N, summed over the grains (first Dim components)
   Vec<3> total_buoyancy = Vec<3>::Zero();  // N
   PhaseTimes seconds;
@@ -164,6 +173,9 @@ public:
   DarcyCoupling(darcy::Flow<Coord>& flow, Settings s = {}, Closure closure = {})
       : flow_(&flow), s_(std::move(s)), closure_(closure), map_(flow.grid(), s_.porosity) {
     s_.validate();
+    require(!s_.relative_flux || Closure::darcy_consistent,
+            std::string("DarcyCoupling: relative_flux needs the Darcy-consistent closure (a velocity closure such as ") +
+                Closure::name() + " already acts on the relative velocity)");
     if (s_.track_water_level) {
       level_ = WaterLevel(s_.water);
       require(static_cast<std::size_t>(s_.top_patch) < flow.boundary().patches().size(),
@@ -198,13 +210,19 @@ public:
   /// Runs the initial exchange at the first step; nothing afterwards (the exchange is in post_step).
   template <class S>
   void pre_force(S& s) {
-    if (!initialised_) exchange(s.particles(), s.time());
+    if (!initialised_) {
+      exchange(s.particles(), s.time());
+      check_relaxation(s.time_step());
+    }
   }
   bool needs_pre_force() const { return !initialised_; }
   /// Exchanges once `interval` of simulated time has passed since the last exchange.
   template <class S>
   void post_step(S& s) {
-    if (initialised_ && s.time() >= next_exchange_ - 0.5 * s.time_step()) exchange(s.particles(), s.time());
+    if (initialised_ && s.time() >= next_exchange_ - 0.5 * s.time_step()) {
+      exchange(s.particles(), s.time());
+      check_relaxation(s.time_step());
+    }
   }
   /// Buoyancy + drag on grain i (thread-safe; frozen fluid fields).
   void add_force(const dem::Particles<Dim>& p, std::size_t i, VecD& f, dem::Spin<Dim>&) const {
@@ -328,6 +346,11 @@ public:
         seepage_[c] = (-wat.unit_weight * sh) * cartesian(VecD::Zero(), Native{}, cell_vector(grad_, c));
       }
     }
+    if (s_.relative_flux) {  // gamma_w share n / k(n) (N s/m^4): the drag per unit grain volume and grain speed
+      damp_.resize(N);
+      for (std::size_t c = 0; c < N; ++c)
+        damp_[c] = wat.unit_weight * (Dim == 3 ? share_[c] : 1.0 / (1.0 - n_[c])) * n_[c] / s_.law.conductivity(n_[c]);
+    }
     // Q_w: out through the defect patches plus into fixed cells (a drained pipe on a Cartesian grid)
     r.defect_flow = flow_->defect_inflow() + (bc.any_fixed() ? flow_->fixed_inflow() : 0.0);
     last_q_ = r.defect_flow;
@@ -337,6 +360,11 @@ public:
     for (std::size_t i = 0; i < p.size(); ++i) {
       const VecD fb = buoyancy(p, i);
       const VecD fd = drag(p, i);
+      if (s_.relative_flux && p.inv_mass[i] > 0.0) {
+        const std::size_t c = flow_->locate(wrap(p.position[i]));
+        if (c != darcy::Grid<Coord>::npos)
+          r.max_relaxation_rate = std::max(r.max_relaxation_rate, damp_[c] * dem::sphere_volume(p.radius[i]) * p.inv_mass[i]);
+      }
       if (!fd.allFinite() || !fb.allFinite()) {
         std::ostringstream os;
         os << "coupling: non-finite drag on grain id " << p.id[i] << " (storage index " << i << ") in cell "
@@ -385,11 +413,16 @@ public:
     if (c == darcy::Grid<Coord>::npos) return VecD::Zero();
     const auto& w = flow_->water();
     const double vp = dem::sphere_volume(p.radius[i]);
-    if constexpr (per_cell_seepage) return vp * seepage_[c];
+    if constexpr (per_cell_seepage) {
+      if (s_.relative_flux) return vp * (seepage_[c] - damp_[c] * p.velocity[i]);
+      return vp * seepage_[c];
+    }
     const Native xn = native(x);
     if constexpr (Closure::darcy_consistent) {
       const double sh = Dim == 3 ? share_[c] : 1.0 / (1.0 - n_[c]);
-      return (-w.unit_weight * vp * sh) * cartesian(x, xn, cell_vector(grad_, c));
+      VecD f = (-w.unit_weight * vp * sh) * cartesian(x, xn, cell_vector(grad_, c));
+      if (s_.relative_flux) f -= (vp * damp_[c]) * p.velocity[i];
+      return f;
     } else {
       double n = n_[c];
       Native u{};
@@ -462,6 +495,7 @@ private:
   // -gamma_w * share * grad(phi) (N/m^3), set at each exchange
   static constexpr bool per_cell_seepage = Closure::darcy_consistent && std::is_same_v<Coord, Cartesian<Dim>>;
   std::vector<VecD> seepage_;
+  std::vector<double> damp_;  // relative_flux: gamma_w share n / k(n) per cell (N s/m^4)
   std::array<std::vector<double>, grid_dim> q_, uf_, grad_, linear_k_;
   std::vector<double> inertial_;  // Forchheimer's b per cell
   WaterLevel level_;
@@ -477,6 +511,18 @@ private:
     double s = 0.0;
     for (double r : p.radius) s += 2.0 * r;
     return s / static_cast<double>(p.size());
+  }
+
+  // The explicit kick damps a grain at rate lambda = gamma_w share n V_p / (k m_p); it is stable
+  // for lambda dt < 2 and monotone for lambda dt < 1. Past that, a clear error rather than a
+  // grain whose speed grows each step.
+  void check_relaxation(double dt) const {
+    if (!s_.relative_flux || last_.max_relaxation_rate * dt < 1.0) return;
+    std::ostringstream os;
+    os << "coupling: relative_flux damps grains at up to " << last_.max_relaxation_rate
+       << " 1/s (gamma_w share n V_p / (k(n) m_p), largest in the densest cells), so the time step " << dt
+       << " s is past 1/lambda = " << 1.0 / last_.max_relaxation_rate << " s: lower the time step, or raise n_min or k0";
+    throw Error(os.str());
   }
 
   // A fixed cell's own fields say nothing about the sand in it (on a Cartesian grid the pipe's

@@ -163,6 +163,11 @@ struct DarcyFlow {
       const double d = g.diameter;
       require(c.text("darcy.grid") == grid_key, c.where("darcy.grid") + ": this scene type builds a " + grid_key + " grid");
       require(c.text("darcy.closure") == Closure::name(), c.where("darcy.closure") + ": this scene type drags the grains with the " + Closure::name() + " closure");
+      if (c.flag("darcy.relative_flux")) {
+        require(Closure::darcy_consistent, c.where("darcy.relative_flux") + ": only with darcy.closure = \"darcy-consistent\" (" +
+                                               Closure::name() + " already acts on the relative velocity)");
+        require(c.text("darcy.flow_law") == "darcy", c.where("darcy.relative_flux") + ": only with Darcy's law (darcy.flow_law = \"darcy\")");
+      }
       require(axisymmetric || !g.wedge, c.where("box.wedge") + ": a wedge scene's water is on the axisymmetric grid "
                                                               "(darcy.grid = \"axisymmetric\")");
       // k0 is given at the packed porosity; in 2D that is the 3D porosity of the areal voidage.
@@ -207,6 +212,7 @@ struct DarcyFlow {
       s.top_patch = top_;
       s.reynolds_diameter = d;
       if (c.text("darcy.flow_law") == "forchheimer") s.forchheimer = c.number("darcy.forchheimer_constant");
+      s.relative_flux = c.flag("darcy.relative_flux");
       s.warn = [](const std::string& m) {  // the first few per process (the state is rebuilt at sync points)
         static int shown = 0;
         if (shown < 5) std::fprintf(stderr, "warning: %s\n", m.c_str());

@@ -111,6 +111,7 @@ inline Schema scene_schema() {
   s.push_back(number_key("darcy.max_porosity", "0.9", "upper clamp of the cell porosity in k(e) = k0 f(e)/f(e0) (Sec. 5.2.3; the thesis states none): a looser cell conducts as if at this porosity", 0, 1, false, false));
   s.push_back(text_key("darcy.flow_law", "darcy", {"darcy", "forchheimer"},
                        "water flow law: Darcy's (Eq. 5.1, the thesis) or Forchheimer's |i| = |q|/k + b |q|^2 with Ergun's b (not the thesis; for pore Re >> 10 at a defect)"));
+  s.push_back(bool_key("darcy.relative_flux", "false", "darcy-consistent closure: Darcy's law on the flux relative to the grain, f = gamma_w V_p (i - n v_p / k(n)) / (1 - n), so the water damps grain motion (a bed sinks at k (G_s - 1)(1 - n)/n); false: the force of a bed at rest whatever the grains' speed (the validations'). Not with ergun-wenyu (already relative) or the Forchheimer law"));
   s.push_back(number_key("darcy.forchheimer_constant", "1.75", "Ergun's inertial constant c_E in b = c_E (1 - n) / (g n^3 d) (darcy.flow_law = \"forchheimer\")", 0, 10, false));
   // ---- supply ----
   s.push_back(quantity_key("supply.thickness", dims::length, "0 m", "insertion box above the sand surface; 0 = 4 d", 0, inf));
