@@ -6,7 +6,7 @@
 //   dem_step_dry    the same without the fluid (the dry scene); both on 1 and 2 threads;
 //   porosity_map    grains -> cells (exact sphere–box overlap);
 //   darcy_solve     steady solve, cold (uniform head) and warm (the last head, the loop's case);
-//   drag            buoyancy + drag of every grain from the frozen fields;
+//   drag            buoyancy + drag of every grain from the frozen fields (/1: on the relative flux);
 //   exchange        the whole exchange (porosity, k, solve, fields, drag check), 1 and 2 threads
 //                   (the exact porosity map's overlaps run on the scene's threads).
 // Counters: projected_3s_h = the wall time for 3.0 s simulated from this part's time per call
@@ -15,20 +15,21 @@
 
 #include <map>
 #include <memory>
-#include <utility>
+#include <tuple>
 
 #include "guo_run4.hpp"
 
 using namespace sinkhole;
 
 namespace {
-guo::Run& scene(bool wet, int threads = 1) {
-  static std::map<std::pair<bool, int>, std::unique_ptr<guo::Run>> runs;
-  auto& r = runs[{wet, threads}];
+guo::Run& scene(bool wet, int threads = 1, bool relative_flux = false) {
+  static std::map<std::tuple<bool, int, bool>, std::unique_ptr<guo::Run>> runs;
+  auto& r = runs[{wet, threads, relative_flux}];
   if (!r) {
     guo::Params P;
     P.wet = wet;
     P.threads = threads;
+    P.relative_flux = relative_flux;
     r = std::make_unique<guo::Run>(P);
     if (wet) r->fluid()->exchange(r->system().particles(), 0.0);
     for (int i = 0; i < 20; ++i) r->step();  // neighbour list built, first forces
@@ -80,8 +81,8 @@ void BM_darcy_solve(benchmark::State& st) {
   st.counters["cells"] = static_cast<double>(flow.size());
 }
 
-void BM_drag(benchmark::State& st) {
-  auto& run = scene(true);
+void BM_drag(benchmark::State& st) {  // arg 1: on the relative flux (the water damps the grains)
+  auto& run = scene(true, 1, st.range(0) != 0);
   const auto& p = run.system().particles();
   const auto* fluid = run.fluid();
   for (auto _ : st) {
@@ -114,5 +115,5 @@ BENCHMARK(BM_dem_step)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(
 BENCHMARK(BM_dem_step_dry)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_porosity_map)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_darcy_solve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_drag)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_drag)->ArgName("relative_flux")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_exchange)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);

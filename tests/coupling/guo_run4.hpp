@@ -54,6 +54,7 @@ struct Params {
   coupling::PorosityMethod porosity = coupling::PorosityMethod::exact;  // the grains -> cells map
   double tolerance = 1e-10;   // Darcy solve, relative residual
   double forchheimer = 0.0;   // Ergun's c_E of the non-Darcy law (darcy/forchheimer.hpp); 0 = Darcy's law
+  bool relative_flux = false; // the Darcy-consistent force on the flux relative to each grain (the water damps it)
   // The thesis's integrator (PFC's plain velocity Verlet), as the built-in scene file: the
   // contact-edge correction (docs/dem.md) made the 0.05 s cost run 28% slower (77 s against
   // 60 s at 3e7 N/m, safety 0.5, two threads) and is about undamped energy, not this flow.
@@ -125,6 +126,7 @@ public:
       cs.solver.tolerance = P.tolerance;
       cs.law = {0.025, n0};
       cs.forchheimer = P.forchheimer;
+      cs.relative_flux = P.relative_flux;
       cs.top_patch = top;
       cs.warn = [this](const std::string& w) { warnings_.push_back(w); };
       fluid_ = std::make_unique<Coupling>(*flow_, cs);

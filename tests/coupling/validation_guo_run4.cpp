@@ -8,6 +8,7 @@
 //   SINKHOLE_GUO_SECONDS, SINKHOLE_GUO_DRY_SECONDS, SINKHOLE_GUO_INTERVAL (coupling interval, s),
 //   SINKHOLE_GUO_WINDOW ("t0,t1" s), SINKHOLE_GUO_OUT (folder; default <source>/results),
 //   SINKHOLE_GUO_FORCHHEIMER (Ergun's c_E, e.g. 1.75: the non-Darcy law; default 0 = Darcy's law).
+//   SINKHOLE_GUO_RELATIVE (1: the Darcy-consistent force on the relative flux, darcy.relative_flux).
 // Writes <out>/guo-run4{,-dry}/timeseries.csv, grains.txt (x y z tag) and summary.txt.
 #include <doctest/doctest.h>
 
@@ -39,6 +40,7 @@ Outcome run_one(bool wet, double seconds, double t0, double t1, const std::strin
   P.threads = static_cast<int>(env("SINKHOLE_GUO_THREADS", 1));
   P.interval = env("SINKHOLE_GUO_INTERVAL", 0.01);
   P.forchheimer = env("SINKHOLE_GUO_FORCHHEIMER", 0.0);
+  P.relative_flux = env("SINKHOLE_GUO_RELATIVE", 0.0) != 0.0;
   guo::Run run(P);
   const auto a = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count(); };
