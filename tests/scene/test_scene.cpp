@@ -82,6 +82,19 @@ TEST_CASE("contact_edge_correction_is_on_by_default_and_the_scene_key_turns_it_o
   CHECK_FALSE(off.system().wall_law().normal.edge_correction);
 }
 
+namespace {
+/// The error a Wet2 scene of `text` stops with ("" when it builds).
+std::string scene_error(const std::string& text) {
+  const Config c = config(text);
+  try {
+    Wet2 s(c);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
 TEST_CASE("supply_interval_reaches_the_supply_layer_and_defaults_to_each_grain_at_once") {
   const Wet2 each(config(small_scene));
   CHECK(each.effect<scene::Supply>().layer->settings().interval == 0.0);
@@ -92,14 +105,9 @@ TEST_CASE("supply_interval_reaches_the_supply_layer_and_defaults_to_each_grain_a
 TEST_CASE("scene_schema_rejects_a_defect_wider_than_the_box") {
   std::string t = small_scene;
   t.replace(t.find("size = \"8 mm\""), 13, "size = \"30 mm\"");
-  const Config c = config(t);
-  try {
-    Wet2 s(c);
-    FAIL("no error");
-  } catch (const Error& e) {
-    CHECK(std::string(e.what()).find("defect.size") != std::string::npos);
-    CHECK(std::string(e.what()).find("test.toml:") == 0);
-  }
+  const std::string m = scene_error(t);
+  CHECK(m.find("defect.size") != std::string::npos);
+  CHECK(m.find("test.toml:") == 0);
 }
 
 TEST_CASE("save_then_restore_continues_bit_identically") {
@@ -271,33 +279,18 @@ TEST_CASE("the_accuracy_preset_sets_the_defaults_and_explicit_keys_win") {
 
 TEST_CASE("a_scene_type_refuses_a_scene_file_that_names_another_drag_closure") {
   // the closure is a template parameter of DarcyFlow; darcy.closure must name the type's
-  std::string t = small_scene;
-  t += "[darcy]\nclosure = \"ergun-wenyu\"\n";
-  const Config c = config(t);
-  try {
-    Wet2 s(c);
-    FAIL("no error");
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    CHECK(m.find("test.toml:") == 0);
-    CHECK(m.find("darcy.closure") != std::string::npos);
-    CHECK(m.find("darcy-consistent") != std::string::npos);
-  }
+  const std::string m = scene_error(std::string(small_scene) + "[darcy]\nclosure = \"ergun-wenyu\"\n");
+  CHECK(m.find("test.toml:") == 0);
+  CHECK(m.find("darcy.closure") != std::string::npos);
+  CHECK(m.find("darcy-consistent") != std::string::npos);
 }
 
 TEST_CASE("darcy_relative_flux_with_the_forchheimer_law_is_an_error_naming_the_key_and_its_line") {
-  std::string t = small_scene;
-  t += "[darcy]\nrelative_flux = true\nflow_law = \"forchheimer\"\n";
-  const Config c = config(t);
-  try {
-    Wet2 s(c);
-    FAIL("no error");
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    CHECK(m.find("test.toml:") == 0);
-    CHECK(m.find("darcy.relative_flux") != std::string::npos);
-    CHECK(m.find("Darcy's law") != std::string::npos);
-  }
+  const std::string m = scene_error(std::string(small_scene) + "[darcy]\nrelative_flux = true\nflow_law = \"forchheimer\"\n");
+  CHECK(m.find("test.toml:") == 0);
+  CHECK(m.find("darcy.relative_flux") != std::string::npos);
+  CHECK(m.find("Darcy's law") != std::string::npos);
+  CHECK(scene_error(std::string(small_scene) + "[darcy]\nrelative_flux = true\n").empty());  // alone it builds
 }
 
 // A bed cut by a plane boundary at a known angle from the defect's wall, supplied grains above it
