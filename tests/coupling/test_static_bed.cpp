@@ -2,6 +2,9 @@
 // seepage force gamma_w i V; what the velocity closures give (with Kozeny–Carman k).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "bed.hpp"
 
 using namespace sinkhole;
@@ -117,4 +120,61 @@ TEST_CASE("with_forchheimer_the_darcy_consistent_drag_is_still_gamma_w_i_V_and_t
   CHECK(drags[1] == doctest::Approx(seepage).epsilon(0.005).scale(0));
   CHECK(flows[1] < 0.9 * flows[0]);
   CHECK(flows[1] == doctest::Approx(q).epsilon(0.03).scale(0));
+}
+
+namespace {
+/// Per-grain drag and the flux through the bed's bottom for conductivity k0, on a bed with a
+/// loose pocket (the grains of one upper corner removed), so that the head field is not 1D.
+template <class Closure>
+std::vector<Vec<3>> drags_at(const dem::Particles<3>& p, double L, double H, double k0, double& flux) {
+  darcy::PatchId bottom = -1;
+  auto flow = bed::column(L, H, 4, 5, 0.3 * H, nullptr, &bottom);
+  typename DarcyCoupling<Cartesian<3>, Closure>::Settings cs;
+  cs.law = {k0, 0.4};
+  cs.porosity.periodic = {true, true, false};
+  cs.warn = [](const std::string&) {};
+  DarcyCoupling<Cartesian<3>, Closure> fluid(flow, cs);
+  fluid.exchange(p, 0.0);
+  flux = -flow.patch_outflow(bottom);
+  std::vector<Vec<3>> f;
+  for (std::size_t i = 0; i < p.size(); ++i) f.push_back(fluid.drag(p, i));
+  return f;
+}
+}  // namespace
+
+TEST_CASE("under_darcys_law_the_seepage_force_does_not_depend_on_k0_while_the_thesis_drag_grows_with_it") {
+  // Eq. 5.1 with k(e) = k0 f(e)/f(e0): scaling k0 by c scales k in every cell by c, so the head
+  // field solves the same equation, the flux scales by c and the Darcy-consistent force
+  // gamma_w i V_p (which holds only the head) is unchanged: under this closure the grains cannot
+  // feel k0 (Fig. 5.9(a)'s rise of the sand rate with k0 needs a drag on the water's speed).
+  // Ergun's beta u_r (Eq. 5.3) grows with q: the viscous term by c, the inertial by c^2, so the
+  // total by a factor in [c, c^2].
+  const Setup s;
+  dem::Particles<3> p;
+  for (std::size_t i = 0; i < s.p.size(); ++i) {
+    const Vec<3>& x = s.p.position[i];
+    if (x.x() < 0.5 * s.L && x.y() < 0.5 * s.L && x.z() > 0.5 * s.H) continue;  // the loose pocket
+    p.add(x, bed::r, bed::rho_s);
+  }
+  const double c = 3.0;
+  double q1 = 0, q3 = 0;
+  const auto f1 = drags_at<DarcyConsistent>(p, s.L, s.H, 0.025, q1);
+  const auto f3 = drags_at<DarcyConsistent>(p, s.L, s.H, c * 0.025, q3);
+  double worst = 0, lateral = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    worst = std::max(worst, (f3[i] - f1[i]).norm() / f1[i].norm());
+    lateral = std::max(lateral, std::hypot(f1[i].x(), f1[i].y()) / f1[i].norm());
+  }
+  double e1 = 0, e3 = 0, s1 = 0, s3 = 0;
+  const auto g1 = drags_at<ErgunWenYu>(p, s.L, s.H, 0.025, e1);
+  const auto g3 = drags_at<ErgunWenYu>(p, s.L, s.H, c * 0.025, e3);
+  for (std::size_t i = 0; i < p.size(); ++i) s1 += g1[i].z(), s3 += g3[i].z();
+  MESSAGE(p.size() << " grains, largest lateral share of a grain's force " << lateral << "; k0 x3: flux x" << q3 / q1
+                   << ", seepage force per grain changes by at most " << worst << " (relative); Ergun's total drag x"
+                   << s3 / s1);
+  CHECK(lateral > 0.05);  // the pocket bends the flow: the invariance is not the 1D column's
+  CHECK(q3 / q1 == doctest::Approx(c).epsilon(1e-8).scale(0));
+  CHECK(worst < 1e-7);  // the steady solve's tolerance, 1e-10 relative residual
+  CHECK(s3 / s1 > c);
+  CHECK(s3 / s1 < c * c);
 }
