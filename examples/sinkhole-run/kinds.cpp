@@ -4,6 +4,7 @@ namespace sinkhole::run {
 
 scene::RunSummary run_dry_2d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_dry_3d(const scene::Config&, const std::string&, scene::RunOptions);
+scene::RunSummary run_dry_supply_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_wet_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_supply_3d(const scene::Config&, const std::string&, scene::RunOptions);
 scene::RunSummary run_supply_ergun_3d(const scene::Config&, const std::string&, scene::RunOptions);
@@ -18,6 +19,7 @@ const std::vector<Kind>& kinds() {
   static const std::vector<Kind> k{
       {2, {"gravity", "walls"}, run_dry_2d},
       {3, {"gravity", "walls"}, run_dry_3d},
+      {3, {"gravity", "walls", "supply"}, run_dry_supply_3d},
       {3, {"gravity", "walls", "darcy", "buoyancy"}, run_wet_3d},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_supply_3d},
       {3, {"gravity", "walls", "darcy", "buoyancy", "supply"}, run_supply_ergun_3d, "cartesian", "ergun-wenyu"},

@@ -126,7 +126,7 @@ namespace {
 /// Per-grain drag and the flux through the bed's bottom for conductivity k0, on a bed with a
 /// loose pocket (the grains of one upper corner removed), so that the head field is not 1D.
 template <class Closure>
-std::vector<Vec<3>> drags_at(const dem::Particles<3>& p, double L, double H, double k0, double& flux) {
+std::vector<Vec<3>> drags_at(const dem::Particles<3>& p, double L, double H, double k0, double* flux = nullptr) {
   darcy::PatchId bottom = -1;
   auto flow = bed::column(L, H, 4, 5, 0.3 * H, nullptr, &bottom);
   typename DarcyCoupling<Cartesian<3>, Closure>::Settings cs;
@@ -135,7 +135,7 @@ std::vector<Vec<3>> drags_at(const dem::Particles<3>& p, double L, double H, dou
   cs.warn = [](const std::string&) {};
   DarcyCoupling<Cartesian<3>, Closure> fluid(flow, cs);
   fluid.exchange(p, 0.0);
-  flux = -flow.patch_outflow(bottom);
+  if (flux) *flux = -flow.patch_outflow(bottom);
   std::vector<Vec<3>> f;
   for (std::size_t i = 0; i < p.size(); ++i) f.push_back(fluid.drag(p, i));
   return f;
@@ -158,16 +158,16 @@ TEST_CASE("under_darcys_law_the_seepage_force_does_not_depend_on_k0_while_the_th
   }
   const double c = 3.0;
   double q1 = 0, q3 = 0;
-  const auto f1 = drags_at<DarcyConsistent>(p, s.L, s.H, 0.025, q1);
-  const auto f3 = drags_at<DarcyConsistent>(p, s.L, s.H, c * 0.025, q3);
+  const auto f1 = drags_at<DarcyConsistent>(p, s.L, s.H, 0.025, &q1);
+  const auto f3 = drags_at<DarcyConsistent>(p, s.L, s.H, c * 0.025, &q3);
   double worst = 0, lateral = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     worst = std::max(worst, (f3[i] - f1[i]).norm() / f1[i].norm());
     lateral = std::max(lateral, std::hypot(f1[i].x(), f1[i].y()) / f1[i].norm());
   }
-  double e1 = 0, e3 = 0, s1 = 0, s3 = 0;
-  const auto g1 = drags_at<ErgunWenYu>(p, s.L, s.H, 0.025, e1);
-  const auto g3 = drags_at<ErgunWenYu>(p, s.L, s.H, c * 0.025, e3);
+  double s1 = 0, s3 = 0;
+  const auto g1 = drags_at<ErgunWenYu>(p, s.L, s.H, 0.025);
+  const auto g3 = drags_at<ErgunWenYu>(p, s.L, s.H, c * 0.025);
   for (std::size_t i = 0; i < p.size(); ++i) s1 += g1[i].z(), s3 += g3[i].z();
   MESSAGE(p.size() << " grains, largest lateral share of a grain's force " << lateral << "; k0 x3: flux x" << q3 / q1
                    << ", seepage force per grain changes by at most " << worst << " (relative); Ergun's total drag x"
