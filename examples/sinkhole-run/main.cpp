@@ -171,6 +171,7 @@ int main(int argc, char** argv) {
     if (!opt.resume) opt.out = out.empty() ? std::filesystem::path("results") / cfg.text("name") : std::filesystem::path(out);
     opt.progress = !quiet;
     opt.timing = timing;
+    for (const auto& m : scene::keys_without_their_effect(cfg)) std::cerr << "warning: " << m << '\n';
     const auto& kind = pick(cfg);
     const auto s = kind.run(cfg, text, opt);
     std::printf("%s: %s\n", cfg.text("name").c_str(), cfg.text("description").c_str());

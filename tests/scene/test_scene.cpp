@@ -110,6 +110,21 @@ TEST_CASE("scene_schema_rejects_a_defect_wider_than_the_box") {
   CHECK(m.find("test.toml:") == 0);
 }
 
+TEST_CASE("keys_of_an_effect_the_scene_does_not_list_are_named_with_their_line") {
+  // the small scene's [water] depth = "10 mm" is on line 20 of its text
+  CHECK(scene::keys_without_their_effect(config(small_scene)).empty());
+  CHECK(scene::keys_without_their_effect(config(small_scene, R"(["gravity", "walls", "buoyancy"])")).empty());
+  const auto dry = scene::keys_without_their_effect(config(small_scene, R"(["gravity", "walls"])"));
+  REQUIRE(dry.size() == 1);
+  CHECK(dry[0] == "test.toml:20: key 'water.depth' has no effect: the scene's effects do not include darcy or buoyancy");
+  std::string t = small_scene;
+  t += "[supply]\nthickness = \"8 mm\"\n";
+  const auto no_supply = scene::keys_without_their_effect(config(t, R"(["gravity", "walls", "darcy", "buoyancy"])"));
+  REQUIRE(no_supply.size() == 1);
+  CHECK(no_supply[0].find("key 'supply.thickness' has no effect: the scene's effects do not include supply") !=
+        std::string::npos);
+}
+
 TEST_CASE("save_then_restore_continues_bit_identically") {
   const Config c = config(small_scene);
   Wet2 a(c);

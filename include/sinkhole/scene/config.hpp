@@ -118,6 +118,12 @@ public:
     return false;
   }
   bool given(const std::string& key) const { return find(key).given; }
+  /// The keys written in the file (or overridden), in key order.
+  std::vector<std::string> given_keys() const {
+    std::vector<std::string> k;
+    for (const auto& [key, v] : values_) if (v.given) k.push_back(key);
+    return k;
+  }
   int line(const std::string& key) const { return find(key).line; }
   /// "file:line: key 'k'" for messages about a value that read fine but does not fit the scene.
   std::string where(const std::string& key) const {

@@ -55,7 +55,7 @@ inline Schema scene_schema() {
                        "solver-knob preset (scene/accuracy.hpp): the defaults of the keys marked 'preset'"));
   s.push_back(list_key("effects", "gravity,walls", effect_names(),
                        "effects instantiated at compile time; sinkhole-run offers 2D and 3D [gravity, walls], "
-                       "3D [gravity, walls, darcy, buoyancy], 3D [... , supply] and [... , supply, water-level] on the Cartesian or the axisymmetric grid, 2D [... , supply, water-level] on the Cartesian or (a pipe on the floor) the Polar grid"));
+                       "3D [gravity, walls, supply], 3D [gravity, walls, darcy, buoyancy], 3D [... , supply] and [... , supply, water-level] on the Cartesian or the axisymmetric grid, 2D [... , supply, water-level] on the Cartesian or (a pipe on the floor) the Polar grid"));
   // ---- box ----
   s.push_back(quantity_key("box.width", dims::length, "", "container extent along x", 0, inf, false));
   s.push_back(quantity_key("box.depth", dims::length, "0 m", "container extent along y (3D; required > 0 there)", 0, inf));
@@ -141,6 +141,26 @@ inline Config load_scene_config(std::string_view text, const std::string& source
     for (auto& spec : schema)
       if (spec.key == key) spec.default_text = value;
   return parse_config(text, source, schema);
+}
+
+/// Keys that act only through an effect, written in a scene that does not list it: one message
+/// each ("file:line: key 'water.depth' has no effect: ..."), for the caller to warn with. A dry
+/// variant of a wet scene (its effects list cut) then runs, but says what it ignores.
+inline std::vector<std::string> keys_without_their_effect(const Config& c) {
+  auto effects_of = [](const std::string& key) -> std::vector<std::string> {  // any one of them uses it
+    if (key == "water.depth") return {"darcy", "buoyancy"};  // buoyancy alone: a still free surface
+    if (key == "water.reservoir_area") return {"water-level"};
+    if (key.rfind("water.", 0) == 0 || key.rfind("darcy.", 0) == 0) return {"darcy"};
+    if (key.rfind("supply.", 0) == 0) return {"supply"};
+    return {};
+  };
+  std::vector<std::string> out;
+  for (const auto& key : c.given_keys()) {
+    const auto e = effects_of(key);
+    if (!e.empty() && std::none_of(e.begin(), e.end(), [&](const std::string& x) { return c.has("effects", x); }))
+      out.push_back(c.where(key) + " has no effect: the scene's effects do not include " + detail::join(e, " or "));
+  }
+  return out;
 }
 
 }  // namespace sinkhole::scene
