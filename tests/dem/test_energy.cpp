@@ -2,7 +2,7 @@
 // with the contact-edge correction (the default, contact_edge_factor in linear_normal.hpp) a
 // head-on pair keeps its energy to rounding and a small pack stays far below 1e-3 at the
 // default step; with friction, damping and gravity the balance kinetic + elastic + dissipated
-// - external work closes.
+// - external work closes; PFC's local damping takes alpha of the unbalanced force against the motion.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -235,4 +235,41 @@ TEST_CASE("energy_balance_closes_with_friction_damping_and_gravity") {
   // the balance closes to 1% of the energy turned over
   MESSAGE("energy balance error ", (e.balance() - e0) / (e0 + e.external_work), " of the energy turned over");
   CHECK(std::abs(e.balance() - e0) < 0.01 * (e0 + e.external_work));
+}
+
+TEST_CASE("pfc_local_damping_takes_alpha_of_the_unbalanced_force_against_the_motion") {
+  // PFC's local damping F -= alpha |F| sign(v) (Table 5.1: alpha = 0.1): a grain thrown up under
+  // gravity alone decelerates at (1 + alpha) g, reaches v0^2 / (2 (1 + alpha) g), then falls at
+  // (1 - alpha) g, and the damping dissipates alpha m g over the whole path. Both code paths: the
+  // flat vectorized loop (no energy sums) and the per-grain one (energy tracked).
+  const double alpha = 0.3, v0 = 1.0, gv = constants::gravity, dt = 1e-5;
+  const double t_apex = v0 / ((1 + alpha) * gv), h = v0 * v0 / (2 * (1 + alpha) * gv), fall = 0.07;
+  const double z0 = 0.1;
+  for (bool track : {false, true}) {
+    SystemSettings s = undamped_settings(track);
+    s.local_damping = alpha;
+    auto law = table_5_1_law<3>();
+    law.normal.kn = law.tangential.ks = 1e3;  // no contact: soft enough for the step below
+    System<3> sys(law, law, Domain<3>{}, s);
+    sys.add_grain(Vec<3>(0, 0, z0), 7.5e-4, 2650.0, Vec<3>(0, 0, v0));
+    sys.set_time_step(dt);
+    Gravity<3> g;
+    double top = z0;
+    const long steps = std::lround((t_apex + fall) / dt);
+    for (long k = 0; k < steps; ++k) {
+      sys.step(g);
+      top = std::max(top, sys.particles().position[0].z());
+    }
+    const double t = steps * dt - t_apex;  // time since the apex
+    const double z = sys.particles().position[0].z(), vz = sys.particles().velocity[0].z();
+    INFO("track ", track, ": apex ", top - z0, " m (", h, "), after ", t, " s of fall: z ", z - z0, " (",
+         h - 0.5 * (1 - alpha) * gv * t * t, "), v ", vz, " (", -(1 - alpha) * gv * t, ")");
+    CHECK(top - z0 == doctest::Approx(h).epsilon(5e-4));
+    CHECK(vz == doctest::Approx(-(1 - alpha) * gv * t).epsilon(5e-4));
+    CHECK(z - z0 == doctest::Approx(h - 0.5 * (1 - alpha) * gv * t * t).epsilon(5e-4));
+    if (track) {
+      const double m = sys.particles().mass[0];
+      CHECK(sys.energy().dissipated_local == doctest::Approx(alpha * m * gv * (2 * (top - z0) - (z - z0))).epsilon(5e-4));
+    }
+  }
 }

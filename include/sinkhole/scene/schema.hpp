@@ -16,7 +16,9 @@
 //   [darcy]  the grid (Cartesian cells of darcy.cell_size over the bed, or in 2D pipe scenes the
 //            Polar grid of Eq. 7.14 around the pipe out to darcy.outer_radius) and the coupling
 //            interval.
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "../core/unit_string.hpp"
 #include "accuracy.hpp"
