@@ -1,7 +1,8 @@
 // guo-run4, long runs (label validation): wet and dry discharge of the Ch. 5 scene (guo_run4.hpp),
 // steady sand rate against Sec. 5.4.2 (2e-5 m^3/s wet, 0.3e-5 dry; the thesis does not say solid or
 // bulk volume: both are reported), wet/dry >= 4, erosion angle 35 +/- 5 deg (Fig. 5.10), max Re < 10,
-// reported as doctest warnings (WARN: printed, not failing); the CHECKs are what any run must give.
+// reported as doctest warnings (WARN: printed, not failing); the CHECKs are what any run must give,
+// and the dry rate within x1.5 of Eq. 5.8 (Beverloo, the thesis's check of its dry DEM, Fig. 5.8).
 // Defaults are the Table 5.1 settings over 2.5 s with the window [1.5, 2.5] s; the environment
 // overrides them for shorter or softer runs (docs/validation.md says which were run):
 //   SINKHOLE_GUO_STIFFNESS (N/m), SINKHOLE_GUO_SAFETY (dt / sqrt(m/k)), SINKHOLE_GUO_THREADS,
@@ -19,6 +20,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include <sinkhole/analytical/beverloo.hpp>
 
 #include "guo_run4.hpp"
 
@@ -89,6 +92,18 @@ TEST_CASE("guo_run4_steady_wet_sand_rate_erosion_angle_and_dry_ratio") {
   CHECK(wet.sand > 0.0);
   CHECK(wet.water > 0.0);
   CHECK(wet.sand > dry.sand);
+  // the dry discharge against the thesis's own check of its DEM (Eq. 5.8, Fig. 5.8: Beverloo for a
+  // lateral orifice, C = 0.264, k = 2.5, "reasonable agreement"), as solid volume (ERRATA E14);
+  // only a run with a dry window from 0.25 s on (the flow starts over the first 0.2 s)
+  namespace u = sinkhole::units;
+  const double eq_5_8 = sinkhole::analytical::beverloo_orifice(u::length::from_value(0.010), u::length::from_value(1.5e-3),
+                                                              u::density::from_value(2650.0), guo::n0, {0.264, 2.5})
+                            .solid_volume_rate.value();
+  MESSAGE("guo-run4 dry / Eq. 5.8 (" << eq_5_8 << " m^3/s solid): " << dry.sand / eq_5_8);
+  if (std::min(t0, 0.5 * dry_seconds) >= 0.25) {
+    CHECK(dry.sand > eq_5_8 / 1.5);
+    CHECK(dry.sand < eq_5_8 * 1.5);
+  }
   // the thesis's targets (Sec. 5.4.2, Fig. 5.10, Sec. 5.3): reported as warnings, because whether
   // a run reaches them depends on the settings it was given (docs/validation.md states which
   // runs reached which)
