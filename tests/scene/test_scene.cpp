@@ -102,6 +102,29 @@ TEST_CASE("supply_interval_reaches_the_supply_layer_and_defaults_to_each_grain_a
   CHECK(batched.effect<scene::Supply>().layer->settings().interval == doctest::Approx(0.01).epsilon(1e-12));
 }
 
+TEST_CASE("original_volume_falls_by_exactly_the_original_grains_lost") {
+  // Fig. 5.11's share: the original grains' solid volume in the domain (2D: per m, the disks in a
+  // slab one diameter thick) starts as the whole bed and loses exactly what leaves untagged
+  Wet2 s(config(small_scene));
+  const double d = 2e-3;
+  const auto& p = s.system().particles();
+  double bed = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) bed += dem::sphere_volume(p.radius[i]) / d;
+  CHECK(s.original_volume() == doctest::Approx(bed).epsilon(1e-14));
+  s.advance(0.05);
+  double lost = 0.0, supplied = 0.0, in_domain = 0.0;
+  for (const auto& e : s.system().erosion_log())
+    if (e.tag == dem::GrainTag::original) lost += e.volume / d;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    in_domain += dem::sphere_volume(p.radius[i]) / d;
+    if (p.tag[i] == dem::GrainTag::supplied) supplied += dem::sphere_volume(p.radius[i]) / d;
+  }
+  REQUIRE(lost > 0.0);  // the slot drains the small bed within 0.05 s
+  CHECK(supplied > 0.0);
+  CHECK(bed - s.original_volume() == doctest::Approx(lost).epsilon(1e-12));
+  CHECK(s.original_volume() + supplied == doctest::Approx(in_domain).epsilon(1e-14));
+}
+
 TEST_CASE("scene_schema_rejects_a_defect_wider_than_the_box") {
   std::string t = small_scene;
   t.replace(t.find("size = \"8 mm\""), 13, "size = \"30 mm\"");

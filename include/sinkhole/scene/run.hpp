@@ -5,7 +5,8 @@
 //                   interval; 2D per m), water_rate (Q_w of the last exchange, m^3/s; 2D per m),
 //                   water_level (m), void_depth (sand surface minus the top of the grains over the
 //                   defect, m), max_re (largest pore Re of the last exchange), kinetic_energy and
-//                   rotational_energy (J), grains, sand_volume and water_volume (cumulative);
+//                   rotational_energy (J), grains, sand_volume and water_volume (cumulative),
+//                   original_volume (solid volume of the original grains in the domain: Fig. 5.11);
 //                   then the columns of the scene file's [[probe]] tables (scene/probes.hpp:
 //                   measurement-sphere porosity, stress, grain velocity; head probes);
 //                   numbers with 17 significant digits (a resumed run reproduces it bit for bit)
@@ -169,6 +170,9 @@ public:
       auto in = io::load_checkpoint(ckpt);
       read_header(in);
       read_probes();
+      require(rows_.size() == rows_t_.size() * columns(),
+              ckpt.string() + ": its time series has " + std::to_string(rows_t_.empty() ? 0 : rows_.size() / rows_t_.size()) +
+                  " columns, this build writes " + std::to_string(columns()) + " (a checkpoint of another version)");
       scene_ = std::make_unique<SceneT>(cfg_, in);
       in.expect_end();
       start_timing();
@@ -268,7 +272,7 @@ private:
   double wall_before_ = 0.0;
   // rows: t, sand rate, water rate, level, void depth, max Re, KE, rot. KE, grains, sand vol, water vol,
   // then the probes' columns
-  static constexpr std::size_t base_columns = 11;
+  static constexpr std::size_t base_columns = 12;
   Probes<Dim> probes_;
   std::vector<double> rows_, rows_t_, rows_sand_, rows_water_;
   double last_row_t_ = 0.0, last_row_sand_ = 0.0;
@@ -297,7 +301,8 @@ private:
     if constexpr (SceneT::has_darcy) re = s.template effect<DarcyFlowOf<SceneT>>().coupling().last_exchange().max_reynolds;
     const double row[base_columns] = {t, rate, s.water_rate(), s.water_level(), std::max(0.0, s.surface() - s.column_top()),
                                       re, e.kinetic_translational, e.kinetic_rotational,
-                                      static_cast<double>(s.system().size()), sand, s.water_volume()};
+                                      static_cast<double>(s.system().size()), sand, s.water_volume(),
+                                      s.original_volume()};
     rows_.insert(rows_.end(), row, row + base_columns);
     if (!probes_.empty()) {
       probes_.measure(s.system());
@@ -323,7 +328,7 @@ private:
   void write_timeseries() const {
     std::ofstream f(opt_.out / "timeseries.csv");
     f << "t,sand_rate,water_rate,water_level,void_depth,max_re,kinetic_energy,rotational_energy,grains,sand_volume,"
-         "water_volume";
+         "water_volume,original_volume";
     for (const auto& h : probes_.header()) f << "," << h;
     f << "\n";
     char b[32];

@@ -138,6 +138,15 @@ public:
   /// Solid volume of the grains lost through the defect so far (m^3; 2D: m^3 per m).
   double sand_volume() const { return per_width(eroded_base_ + sys_.eroded_volume()); }
   std::uint64_t grains_lost() const { return eroded_count_base_ + sys_.erosion_log().size(); }
+  /// Solid volume of the original (not supplied) grains still in the domain (m^3; 2D per m): over
+  /// the initial bed's, the share of Fig. 5.11, constant once only supplied grains leave.
+  double original_volume() const {
+    const auto& p = sys_.particles();
+    double v = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.tag[i] == dem::GrainTag::original && p.inv_mass[i] > 0.0) v += dem::sphere_volume(p.radius[i]);
+    return per_width(v);
+  }
   /// Water lost through the defect so far (m^3; 2D per m): Q_w of each exchange times its interval.
   double water_volume() const { return water_out_; }
   /// Q_w of the last exchange (m^3/s; 2D per m), 0 in a dry scene.
