@@ -271,6 +271,7 @@ private:
   std::string text_;
   double wall_before_ = 0.0;
   // rows: t, sand rate, water rate, level, void depth, max Re, KE, rot. KE, grains, sand vol, water vol,
+  // original grains' vol,
   // then the probes' columns
   static constexpr std::size_t base_columns = 12;
   Probes<Dim> probes_;
