@@ -5,6 +5,7 @@
 #include "dem/effects.hpp"
 #include "dem/energy.hpp"
 #include "dem/erosion.hpp"
+#include "dem/erosion_angle.hpp"
 #include "dem/neighbor/cell_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/spin.hpp"

@@ -15,9 +15,11 @@
 //
 // Measured (see Run::sample): sand rate as solid volume (eroded grains' volume per time; bulk =
 // solid / (1 - 0.4)), water rate Q_w at the orifice, largest pore Re, and the erosion angle: the
-// slope of the boundary between original and supplied grains (Fig. 5.10) in the section
-// |y - 12.5 mm| < 5 mm, fitted to the lowest supplied grain per 1.5 mm column over x in
-// [D/2 + d, 30 mm - d].
+// slope of the boundary between original and supplied grains (Fig. 5.10), the scene runner's
+// fit (dem::erosion_angle_deg): the lowest supplied grain per 2 d column of x, between the
+// orifice's centre height and 2 d below the highest original grain. (Until 2026-12-25 the
+// harness fitted the top original grain per 1.5 mm column of the section |y - 12.5 mm| < 5 mm
+// over x in [D/2 + d, 30 mm - d], which left out the steep part next to the orifice.)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,6 +42,7 @@ inline constexpr double Lx = 0.030, Ly = 0.025, Hz = 0.030;  // box (m)
 inline constexpr double D = 0.010, y_o = 0.0125, z_o = 0.0075;  // orifice side and centre
 inline constexpr double water_above = 0.020;                   // m above the sand (Run 4)
 inline constexpr double n0 = 0.4;                              // Table 5.1 porosity
+inline constexpr double d_p = 1.5e-3;                          // grain diameter (Table 5.1)
 
 struct Params {
   double stiffness = 1e8;     // N/m, kn = ks (Table 5.1)
@@ -171,28 +174,13 @@ public:
     return {slope, sq / n};
   }
 
-  /// Erosion angle (deg) of the original/supplied boundary; nullopt when too few columns hold a
-  /// supplied grain below an original one.
+  /// Erosion angle (deg) of the original/supplied boundary, the scene runner's fit
+  /// (dem::erosion_angle_deg, distance from the orifice's wall x = 0); nullopt when too few
+  /// columns qualify.
   std::optional<double> erosion_angle() const {
-    const auto& p = sys_->particles();
-    const double w = 1.5e-3;
-    const int nb = static_cast<int>(Lx / w);
-    std::vector<double> top_original(static_cast<std::size_t>(nb), -1.0);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (std::abs(p.position[i].y() - y_o) > 0.5 * D || p.tag[i] != dem::GrainTag::original) continue;
-      const int b = std::clamp(static_cast<int>(p.position[i].x() / w), 0, nb - 1);
-      top_original[static_cast<std::size_t>(b)] = std::max(top_original[static_cast<std::size_t>(b)], p.position[i].z());
-    }
-    double sx = 0, sz = 0, sxx = 0, sxz = 0;
-    int n = 0;
-    for (int b = 0; b < nb; ++b) {
-      const double x = (b + 0.5) * w, z = top_original[static_cast<std::size_t>(b)];
-      if (x < 0.5 * D + 1.5e-3 || x > Lx - 1.5e-3 || z < 0 || z > Hz - 3e-3) continue;  // near the surface: not eroded
-      sx += x, sz += z, sxx += x * x, sxz += x * z, ++n;
-    }
-    if (n < 4) return std::nullopt;
-    const double slope = (n * sxz - sx * sz) / (n * sxx - sx * sx);
-    return std::atan(slope) * 180.0 / constants::pi;
+    const double a = dem::erosion_angle_deg<3>(sys_->particles(), [](const Vec<3>& x) { return x.x(); }, d_p, Lx, z_o);
+    if (std::isnan(a)) return std::nullopt;
+    return a;
   }
 
   /// CSV time series (the columns of the timeseries.csv that apply here).

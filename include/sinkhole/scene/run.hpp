@@ -39,6 +39,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "../dem/erosion_angle.hpp"
 #include "../io/checkpoint.hpp"
 #include "../io/vtk.hpp"
 #include "config.hpp"
@@ -113,45 +114,14 @@ inline double at_time(const std::vector<double>& t, const std::vector<double>& v
 
 }  // namespace detail
 
-/// The erosion angle (Fig. 5.10): the slope of the boundary between original and supplied grains.
-/// In bins of horizontal distance r from the defect (width 2 d), the lowest supplied grain gives the
-/// boundary height z_b(r); a least-squares line z_b = a + b r over the bins between the defect and
-/// two diameters below the top of the original grains gives atan(b). NaN when fewer than three bins
-/// qualify. The cut is below the highest original grain, not below the packed surface: supplied
-/// grains lying on the untouched original top (the flat rim of the crater) sit a grain or two below
-/// the packed surface once the supply layer is on it, and counting them or not moved the angle of a
-/// guo-run4 bed between 43 and 64 deg for a millimetre of the cut (docs/validation.md).
+/// The erosion angle (Fig. 5.10) of a scene: dem::erosion_angle_deg with the distance from the
+/// defect (from its wall for a side defect) over the box's reach.
 template <int Dim>
 double erosion_angle_deg(const dem::Particles<Dim>& p, const SceneGeometry<Dim>& g) {
-  const double w = 2.0 * g.diameter;
-  double rmax = 0.0;
-  for (int a = 0; a < Dim - 1; ++a) rmax = std::max(rmax, g.place == DefectPlace::side && a == 0 ? g.extent(0) : 0.5 * g.extent(a));
-  const std::size_t nb = static_cast<std::size_t>(std::max(1.0, std::ceil(rmax / w)));
-  std::vector<double> zmin(nb, INFINITY);
-  double top = -INFINITY;  // the highest original grain
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.tag[i] != dem::GrainTag::supplied) {
-      top = std::max(top, p.position[i][Dim - 1]);
-      continue;
-    }
-    const double r = g.distance_from_defect(p.position[i]);
-    const auto b = static_cast<std::size_t>(r / w);
-    if (b < nb) zmin[b] = std::min(zmin[b], p.position[i][Dim - 1]);
-  }
-  double sr = 0, sz = 0, srr = 0, srz = 0;
-  int m = 0;
-  for (std::size_t b = 0; b < nb; ++b) {
-    const double z = zmin[b];
-    if (!std::isfinite(z) || z > top - 2.0 * g.diameter || z < g.defect_elevation) continue;
-    const double r = (static_cast<double>(b) + 0.5) * w;
-    sr += r; sz += z; srr += r * r; srz += r * z;
-    ++m;
-  }
-  if (m < 3) return NAN;
-  const double den = m * srr - sr * sr;
-  if (den <= 0.0) return NAN;
-  const double slope = (m * srz - sr * sz) / den;
-  return std::atan(std::abs(slope)) * 180.0 / constants::pi;
+  double reach = 0.0;
+  for (int a = 0; a < Dim - 1; ++a) reach = std::max(reach, g.place == DefectPlace::side && a == 0 ? g.extent(0) : 0.5 * g.extent(a));
+  return dem::erosion_angle_deg<Dim>(p, [&g](const Vec<Dim>& x) { return g.distance_from_defect(x); }, g.diameter, reach,
+                                     g.defect_elevation);
 }
 
 template <class SceneT>
