@@ -1,10 +1,15 @@
 # DEM tests: every test_*.cpp joins test_dem (label unit, fast); every validation_*.cpp joins
 # test_dem_validation (label validation, long runs).
 file(GLOB dem_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# Under ASan+UBSan the 3D Beverloo silo (83 s there) is left out: the 2D-slot / 3D-jam silo case
-# runs the same orifice, erosion and neighbour code.
+# Under ASan+UBSan these long cases are left out (minutes there; they run in every other build):
+# the 3D Beverloo silo (the 2D-slot / 3D-jam silo case runs the same orifice, erosion and neighbour
+# code), the poured heap (test_rolling.cpp runs both rolling laws on a slope) and the two small-pack
+# energy cases (the pair cases run the same integrator, the settled column the same many contacts).
 sinkhole_add_test(dem SOURCES ${dem_unit_sources} LABELS unit TIMEOUT 300
-                  SANITIZER_SKIP silo_3d_orifice_rate_is_of_beverloo_magnitude)
+                  SANITIZER_SKIP silo_3d_orifice_rate_is_of_beverloo_magnitude
+                                 small_poured_heap_with_epsd_rolling_stands_near_36_deg
+                                 undamped_small_pack_energy_error_shrinks_as_dt_squared_with_plain_verlet
+                                 with_the_edge_correction_a_small_pack_stays_below_1e-3_at_the_default_step)
 file(GLOB dem_validation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation_*.cpp)
 if(dem_validation_sources)
   sinkhole_add_test(dem_validation SOURCES ${dem_validation_sources} LABELS validation TIMEOUT 3600)
