@@ -331,6 +331,15 @@ TEST_CASE("darcy_relative_flux_with_the_forchheimer_law_is_an_error_naming_the_k
   CHECK(scene_error(std::string(small_scene) + "[darcy]\nrelative_flux = true\n").empty());  // alone it builds
 }
 
+TEST_CASE("a_measurement_radius_without_the_measurement_sphere_map_is_an_error_naming_the_key_and_its_line") {
+  const std::string m = scene_error(std::string(small_scene) + "[darcy]\nmeasurement_radius = \"4 mm\"\n");
+  CHECK(m.find("test.toml:") == 0);
+  CHECK(m.find("darcy.measurement_radius") != std::string::npos);
+  CHECK(m.find("measurement-sphere") != std::string::npos);
+  CHECK(scene_error(std::string(small_scene) +
+                    "[darcy]\nmeasurement_radius = \"4 mm\"\nporosity_map = \"measurement-sphere\"\n").empty());
+}
+
 // A bed cut by a plane boundary at a known angle from the defect's wall, supplied grains above it
 // and as a two-grain layer over the untouched rim: the fit gives the boundary's angle, not the rim's.
 TEST_CASE("the_erosion_angle_is_the_slope_of_the_boundary_not_the_rim_of_the_crater") {

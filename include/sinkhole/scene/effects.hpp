@@ -205,6 +205,9 @@ struct DarcyFlow {
       s.porosity.method = map == "subsampled" ? coupling::PorosityMethod::subsampled
                           : map == "measurement-sphere" ? coupling::PorosityMethod::measurement_sphere
                                                         : coupling::PorosityMethod::exact;
+      s.porosity.measurement_radius = c.si("darcy.measurement_radius");
+      require(s.porosity.measurement_radius == 0.0 || s.porosity.method == coupling::PorosityMethod::measurement_sphere,
+              c.where("darcy.measurement_radius") + ": only with darcy.porosity_map = \"measurement-sphere\"");
       s.porosity.threads = static_cast<int>(c.integer("run.threads"));
       s.buoyancy = ctx.buoyancy;
       s.solver.solver = Solver::solver;

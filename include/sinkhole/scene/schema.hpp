@@ -107,6 +107,7 @@ inline Schema scene_schema() {
   s.push_back(quantity_key("darcy.interval", dims::time, "0.01 s", "coupling interval (Appendix B: 0.01 s) (preset)", 0, inf, false));
   s.push_back(text_key("darcy.porosity_map", "exact", {"exact", "subsampled", "measurement-sphere"},
                        "porosity map grains -> cells: exact overlap, sub-sampled, or the measurement sphere of Appendix B (preset)"));
+  s.push_back(quantity_key("darcy.measurement_radius", dims::length, "0 m", "darcy.porosity_map = \"measurement-sphere\": the radius of the sphere about each cell's centre (Appendix B states none); 0 = the sphere of the cell's volume", 0, inf));
   s.push_back(text_key("darcy.closure", "darcy-consistent", {"darcy-consistent", "ergun-wenyu"},
                        "drag on the grains: the Darcy-consistent seepage force gamma_w i shared by a cell's grains (the validations'), or Ergun / Wen-Yu on the relative velocity q/n - v (Eqs. 5.3-5.6, the thesis's); ergun-wenyu is built in for guo-run4's and slot-2d-14T's combinations (3D [gravity, walls, darcy, buoyancy, supply] on the Cartesian grid, 2D [... , supply, water-level] on the Polar grid) (other closures: a C++ scene, coupling/closures.hpp)"));
   s.push_back(number_key("darcy.tolerance", "1e-10", "relative residual of the steady solve (preset)", 0, 1e-2, false));
