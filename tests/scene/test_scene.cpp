@@ -336,8 +336,10 @@ TEST_CASE("a_measurement_radius_without_the_measurement_sphere_map_is_an_error_n
   CHECK(m.find("test.toml:") == 0);
   CHECK(m.find("darcy.measurement_radius") != std::string::npos);
   CHECK(m.find("measurement-sphere") != std::string::npos);
-  CHECK(scene_error(std::string(small_scene) +
-                    "[darcy]\nmeasurement_radius = \"4 mm\"\nporosity_map = \"measurement-sphere\"\n").empty());
+  const Wet2 s(config(std::string(small_scene) + "[darcy]\nmeasurement_radius = \"4 mm\"\nporosity_map = \"measurement-sphere\"\n"));
+  const auto& porosity = s.effect<Wet2::DarcyEffect>().coupling().settings().porosity;
+  CHECK(porosity.method == coupling::PorosityMethod::measurement_sphere);
+  CHECK(porosity.measurement_radius == doctest::Approx(4e-3).epsilon(1e-12));
 }
 
 // A bed cut by a plane boundary at a known angle from the defect's wall, supplied grains above it
