@@ -5,6 +5,9 @@
 //                   dt = 0.2 sqrt(m/k) = 4.3e-8 s;
 //   dem_step_dry    the same without the fluid (the dry scene); both on 1 and 2 threads;
 //   porosity_map    grains -> cells (exact sphere–box overlap);
+//   porosity_map_sphere  the same by Appendix B's measurement sphere, radius in um (0: the sphere
+//                   of the cell's volume; 3000 and 5000: darcy.measurement_radius of the
+//                   guo-run4 study in docs/validation.md);
 //   darcy_solve     steady solve, cold (uniform head) and warm (the last head, the loop's case);
 //   drag            buoyancy + drag of every grain from the frozen fields (/1: on the relative flux);
 //   exchange        the whole exchange (porosity, k, solve, fields, drag check), 1 and 2 threads
@@ -52,6 +55,19 @@ void BM_dem_step_dry(benchmark::State& st) { dem_step(st, false); }
 void BM_porosity_map(benchmark::State& st) {
   auto& run = scene(true);
   const auto& map = run.fluid()->porosity_map();
+  coupling::PorosityField f;
+  for (auto _ : st) {
+    map.map(run.system().particles(), f);
+    benchmark::DoNotOptimize(f.porosity.data());
+  }
+}
+
+void BM_porosity_map_sphere(benchmark::State& st) {
+  auto& run = scene(true);
+  auto settings = run.fluid()->settings().porosity;
+  settings.method = coupling::PorosityMethod::measurement_sphere;
+  settings.measurement_radius = 1e-6 * static_cast<double>(st.range(0));
+  const coupling::PorosityMap<Cartesian<3>> map(run.fluid()->flow().grid(), settings);
   coupling::PorosityField f;
   for (auto _ : st) {
     map.map(run.system().particles(), f);
@@ -114,6 +130,7 @@ void BM_exchange(benchmark::State& st) {
 BENCHMARK(BM_dem_step)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_dem_step_dry)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_porosity_map)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_porosity_map_sphere)->ArgName("radius_um")->Arg(0)->Arg(3000)->Arg(5000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_darcy_solve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_drag)->ArgName("relative_flux")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_exchange)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
