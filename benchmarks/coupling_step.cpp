@@ -4,7 +4,8 @@
 //                   coupling's add_force) -- 232,000 of them per 0.01 s coupling interval at
 //                   dt = 0.2 sqrt(m/k) = 4.3e-8 s;
 //   dem_step_dry    the same without the fluid (the dry scene); both on 1 and 2 threads;
-//   porosity_map    grains -> cells (exact sphere–box overlap);
+//   porosity_map    grains -> cells (exact sphere–box overlap), on the harness's 2.5 mm cells and
+//                   on the built-in scene's 1.5 mm (cell_um);
 //   porosity_map_sphere  the same by Appendix B's measurement sphere, radius in um (0: the sphere
 //                   of the cell's volume; 3000 and 5000: darcy.measurement_radius of the
 //                   guo-run4 study in docs/validation.md);
@@ -25,14 +26,15 @@
 using namespace sinkhole;
 
 namespace {
-guo::Run& scene(bool wet, int threads = 1, bool relative_flux = false) {
-  static std::map<std::tuple<bool, int, bool>, std::unique_ptr<guo::Run>> runs;
-  auto& r = runs[{wet, threads, relative_flux}];
+guo::Run& scene(bool wet, int threads = 1, bool relative_flux = false, double cell = guo::Params{}.cell) {
+  static std::map<std::tuple<bool, int, bool, double>, std::unique_ptr<guo::Run>> runs;
+  auto& r = runs[{wet, threads, relative_flux, cell}];
   if (!r) {
     guo::Params P;
     P.wet = wet;
     P.threads = threads;
     P.relative_flux = relative_flux;
+    P.cell = cell;
     r = std::make_unique<guo::Run>(P);
     if (wet) r->fluid()->exchange(r->system().particles(), 0.0);
     for (int i = 0; i < 20; ++i) r->step();  // neighbour list built, first forces
@@ -52,8 +54,10 @@ void dem_step(benchmark::State& st, bool wet) {
 void BM_dem_step(benchmark::State& st) { dem_step(st, true); }
 void BM_dem_step_dry(benchmark::State& st) { dem_step(st, false); }
 
+double cell_of(const benchmark::State& st) { return 1e-6 * static_cast<double>(st.range(0)); }
+
 void BM_porosity_map(benchmark::State& st) {
-  auto& run = scene(true);
+  auto& run = scene(true, 1, false, cell_of(st));
   const auto& map = run.fluid()->porosity_map();
   coupling::PorosityField f;
   for (auto _ : st) {
@@ -63,16 +67,17 @@ void BM_porosity_map(benchmark::State& st) {
 }
 
 void BM_porosity_map_sphere(benchmark::State& st) {
-  auto& run = scene(true);
+  auto& run = scene(true, 1, false, cell_of(st));
   auto settings = run.fluid()->settings().porosity;
   settings.method = coupling::PorosityMethod::measurement_sphere;
-  settings.measurement_radius = 1e-6 * static_cast<double>(st.range(0));
+  settings.measurement_radius = 1e-6 * static_cast<double>(st.range(1));
   const coupling::PorosityMap<Cartesian<3>> map(run.fluid()->flow().grid(), settings);
   coupling::PorosityField f;
   for (auto _ : st) {
     map.map(run.system().particles(), f);
     benchmark::DoNotOptimize(f.porosity.data());
   }
+  st.counters["cells"] = static_cast<double>(f.porosity.size());
 }
 
 void BM_darcy_solve(benchmark::State& st) {
@@ -129,8 +134,8 @@ void BM_exchange(benchmark::State& st) {
 
 BENCHMARK(BM_dem_step)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_dem_step_dry)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_porosity_map)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_porosity_map_sphere)->ArgName("radius_um")->Arg(0)->Arg(3000)->Arg(5000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_porosity_map)->ArgName("cell_um")->Arg(2500)->Arg(1500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_porosity_map_sphere)->ArgNames({"cell_um", "radius_um"})->ArgsProduct({{2500, 1500}, {0, 3000, 5000}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_darcy_solve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_drag)->ArgName("relative_flux")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_exchange)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);

@@ -15,6 +15,9 @@
 //   guo_porosity_{sand,water}  porosity map (exact, subsampled, measurement sphere) x Darcy cell
 //                   1 ... 5 d_p against the exact map on cells of 1 d_p, and the chaos floor
 //                   (group guo-porosity)
+//   guo_measurement_radius  Appendix B's measurement sphere by radius (0 = the cell's volume,
+//                   1.5 ... 5 mm) on the built-in scene's cells of 1 d_p against the exact map on
+//                   the same cells, and the exact map nudged (group guo-radius)
 //   guo_tolerance   the Darcy solve's relative residual 1e-4 ... 1e-10 against 1e-12
 //                   (group guo-tolerance); both at the long run's kn = 3e7 N/m, safety 0.5,
 //                   interval 0.01 s
@@ -25,7 +28,7 @@
 // Error: |Q - Q_ref| / Q_ref, Q the sand rate (least-squares slope of the eroded solid volume
 // over [T/5, T]) and the mean orifice water inflow; the issue admits a softer or longer step for
 // the long guo-run4 run only where the sand rate stays within 5% of the reference here.
-// Opt-in (`--only guo`, or one of its groups): about 40 + 30 + 25 + 40 + 15 + 15 min of one core
+// Opt-in (`--only guo`, or one of its groups): about 40 + 30 + 25 + 40 + 15 + 15 + 15 min of one core
 // at T = 0.05 s (the 1e8 N/m reference alone is 1.15e6 steps, about 12 min). `--threads N` runs
 // each row on N OpenMP threads (bit-identical results within one build).
 #include <chrono>
@@ -55,9 +58,9 @@ inline GuoRow run_guo(const guo::Params& P, double window) {
   std::tie(r.sand, r.water) = run.rates(window / 5, window);
   r.eroded = run.system().eroded_volume();
   r.steps = static_cast<std::size_t>(std::lround(window / run.time_step()));
-  std::printf("  guo-run4 kn %.3g N/m, safety %.2g, interval %.3g s, %s map on %.3g mm cells, tolerance %.0e%s: sand %.5g m^3/s, "
-              "water %.5g m^3/s, eroded %.0f grains, %.0f s wall\n",
-              P.stiffness, P.safety, P.interval, coupling::name(P.porosity), P.cell * 1e3, P.tolerance,
+  std::printf("  guo-run4 kn %.3g N/m, safety %.2g, interval %.3g s, %s map (radius %.3g mm) on %.3g mm cells, tolerance %.0e%s: "
+              "sand %.5g m^3/s, water %.5g m^3/s, eroded %.0f grains, %.0f s wall\n",
+              P.stiffness, P.safety, P.interval, coupling::name(P.porosity), P.measurement_radius * 1e3, P.cell * 1e3, P.tolerance,
               P.nudge != 0.0 ? " (nudged)" : "", r.sand, r.water, r.eroded / (constants::pi * 1.5e-3 * 1.5e-3 * 1.5e-3 / 6), r.wall);
   std::fflush(stdout);
   return r;
@@ -222,6 +225,35 @@ inline std::vector<std::filesystem::path> sweep_guo_porosity(const KnobOptions& 
               static_cast<double>(r.steps));
   }
   return {sand.path(), water.path()};
+}
+
+/// The measurement sphere's radius (Appendix B gives none; darcy.measurement_radius) on the built-in
+/// scene's cells of 1 d_p = 1.5 mm at the long run's setting, against the exact map on the same
+/// cells; the chaos floor is that reference nudged. Radius 0 is the sphere of the cell's volume
+/// (0.93 mm).
+inline std::filesystem::path sweep_guo_measurement_radius(const KnobOptions& opt) {
+  const double window = guo_window(opt), d = 1.5e-3;
+  const std::vector<double> radii = opt.quick ? std::vector<double>{0.0, 3e-3} : std::vector<double>{0.0, 1.5e-3, 2.25e-3, 3e-3, 4e-3, 5e-3};
+  const double equal_volume = std::cbrt(3.0 / (4.0 * constants::pi)) * d;  // radius 0's sphere, 0.93 mm
+  guo::Params P = guo_long_run(opt);
+  P.cell = d;
+  char knob[220];
+  std::snprintf(knob, sizeof knob, "knob: measurement-sphere radius (mm) on 1.5 mm cells, kn = ks = %.3g N/m, safety 0.5; "
+                                   "exact map drawn at %.2f mm", P.stiffness, equal_volume * 1e3);
+  CsvWriter q(opt, "guo_measurement_radius", guo_comments(knob, window, "the exact map on the same cells of 1.5 mm"));
+  const GuoRow ref = run_guo(P, window);
+  guo_rows(q, "exact", equal_volume * 1e3, ref, ref);
+  if (!opt.quick) {
+    guo::Params nudged = P;
+    nudged.nudge = 1e-9;
+    guo_rows(q, "chaos_floor", equal_volume * 1e3, run_guo(nudged, window), ref);
+  }
+  P.porosity = coupling::PorosityMethod::measurement_sphere;
+  for (double r : radii) {
+    P.measurement_radius = r;
+    guo_rows(q, "sphere", (r > 0 ? r : equal_volume) * 1e3, run_guo(P, window), ref);
+  }
+  return q.path();
 }
 
 /// The Darcy solve's tolerance (relative residual of the warm-started multigrid-CG) at the long

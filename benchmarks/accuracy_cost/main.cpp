@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   const std::set<std::string> all{"analytical", "darcy", "darcy-forchheimer", "dem", "dem-dt", "dem-stiffness", "dem-skin", "coupled",
                                   "presets", "coupled-interval", "coupled-porosity", "coupled-tolerance",
                                   "coupled-grain-size", "guo", "guo-stiffness", "guo-dt", "guo-interval",
-                                  "guo-porosity", "guo-tolerance", "guo-ensemble", "dimension"};
+                                  "guo-porosity", "guo-radius", "guo-tolerance", "guo-ensemble", "dimension"};
   std::set<std::string> only{"analytical", "darcy", "dem", "coupled"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
                    "  groups: analytical, darcy (darcy-forchheimer), dem (dem-dt, dem-stiffness, dem-skin),\n"
                    "          coupled (presets, coupled-interval, coupled-porosity, coupled-tolerance,\n"
                    "          coupled-grain-size), guo (opt-in: guo-stiffness, guo-dt, guo-interval, guo-porosity,\n"
-                   "          guo-tolerance, guo-ensemble: guo-run4's stiffness, step, coupling-interval,\n"
-                   "          porosity-map x cell, solver-tolerance and chaos-ensemble rows, each 10-70 min of\n"
+                   "          guo-radius, guo-tolerance, guo-ensemble: guo-run4's stiffness, step, coupling-interval,\n"
+                   "          porosity-map x cell, measurement-radius, solver-tolerance and chaos-ensemble rows,\n"
+                   "          each 10-70 min of\n"
                    "          one core; --threads N,\n"
                    "          --guo-window T seconds, default 0.05), dimension (opt-in: Run 2D-14_T as disks vs\n"
                    "          its 3D slice, about 8 min on two threads)\n"
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     group("guo-dt", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_time_step(opt)}; });
     group("guo-interval", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_interval(opt)}; });
     group("guo-porosity", [&] { return ac::sweep_guo_porosity(opt); });
+    group("guo-radius", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_measurement_radius(opt)}; });
     group("guo-tolerance", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_tolerance(opt)}; });
     group("guo-ensemble", [&] { return std::vector<std::filesystem::path>{ac::sweep_guo_ensemble(opt)}; });
     group("dimension", [&] { return std::vector<std::filesystem::path>{ac::sweep_dimension(opt)}; });

@@ -55,6 +55,7 @@ struct Params {
   double nudge = 0.0;         // m: grain nudge_at moved along x (a chaos-floor run)
   double nudge_at = 0.5;      // which grain: this fraction of the start state's grain list
   coupling::PorosityMethod porosity = coupling::PorosityMethod::exact;  // the grains -> cells map
+  double measurement_radius = 0.0;  // m, Appendix B's sphere (porosity = measurement_sphere); 0 = the cell's volume
   double tolerance = 1e-10;   // Darcy solve, relative residual
   double forchheimer = 0.0;   // Ergun's c_E of the non-Darcy law (darcy/forchheimer.hpp); 0 = Darcy's law
   bool relative_flux = false; // the Darcy-consistent force on the flux relative to each grain (the water damps it)
@@ -126,6 +127,7 @@ public:
       cs.interval = P.interval;
       cs.porosity.threads = P.threads;
       cs.porosity.method = P.porosity;
+      cs.porosity.measurement_radius = P.measurement_radius;
       cs.solver.tolerance = P.tolerance;
       cs.law = {0.025, n0};
       cs.forchheimer = P.forchheimer;
