@@ -82,6 +82,23 @@ TEST_CASE("contact_edge_correction_is_on_by_default_and_the_scene_key_turns_it_o
   CHECK_FALSE(off.system().wall_law().normal.edge_correction);
 }
 
+TEST_CASE("contact_wall_friction_sets_the_grain_wall_contacts_apart_and_defaults_to_the_grains") {
+  auto with = [](const std::string& lines) {
+    std::string text = small_scene;
+    text.replace(text.find("[contact]\n"), 10, "[contact]\n" + lines);
+    return text;
+  };
+  const Dry2 same(config(small_scene, "[\"gravity\", \"walls\"]"));
+  CHECK(same.system().wall_law().tangential.mu == 0.5);
+  const Dry2 follows(config(with("friction = 0.3\n"), "[\"gravity\", \"walls\"]"));
+  CHECK(follows.system().wall_law().tangential.mu == 0.3);
+  // Set apart, it survives the packing, which softens and re-stiffens both laws.
+  const Dry2 apart(config(with("wall_friction = 0.0\n"), "[\"gravity\", \"walls\"]"));
+  CHECK(apart.system().law().tangential.mu == 0.5);
+  CHECK(apart.system().wall_law().tangential.mu == 0.0);
+  CHECK(apart.system().wall_law().normal.kn == apart.system().law().normal.kn);
+}
+
 namespace {
 /// The error a Wet2 scene of `text` stops with ("" when it builds).
 std::string scene_error(const std::string& text) {

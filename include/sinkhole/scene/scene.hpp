@@ -318,6 +318,8 @@ private:
     law.tangential.ks = cfg_.si("contact.shear_stiffness");
     law.tangential.mu = cfg_.number("contact.friction");
     law.normal.edge_correction = cfg_.flag("contact.edge_correction");
+    Law wall_law = law;  // Table 5.1 lists the wall friction apart; unset, it is the grains'
+    if (cfg_.given("contact.wall_friction")) wall_law.tangential.mu = cfg_.number("contact.wall_friction");
     dem::SystemSettings s;
     const double skin = cfg_.si("contact.skin");
     s.skin = skin > 0.0 ? skin : 0.1 * geo_.diameter;
@@ -334,7 +336,7 @@ private:
       domain = dem::Domain<Dim>::box(lo, hi, per);
     }
     if (geo_.wedge) domain = dem::Domain<Dim>::wedge_about(0.5 * constants::pi, geo_.lo[0], geo_.lo[1]);
-    return System(law, law, domain, s);
+    return System(law, wall_law, domain, s);
   }
 
   void pack() {
@@ -356,15 +358,17 @@ private:
     // opened under them. At 1e5 N/m the same budgets cover 30x the time (overlaps ~1e-8 m).
     // Packing and stiffening step at no more than the default safety 0.2 whatever the run's
     // (PackingSpec::max_time_step_safety: growing grains overlap hard).
-    const Law law = sys_.law();
+    const Law law = sys_.law(), wall_law = sys_.wall_law();
     const double kn = law.normal.kn, ks = law.tangential.ks;
     const double safety = std::min(cfg_.number("contact.time_step_safety"), dem::default_time_step_safety);
     auto with_stiffness = [&](double k) {
-      Law l = law;
-      l.normal.kn = std::min(kn, k);
-      l.tangential.ks = std::min(ks, k * ks / kn);
-      sys_.set_law(l);
-      sys_.set_wall_law(l);
+      auto soften = [&](Law l) {
+        l.normal.kn = std::min(kn, k);
+        l.tangential.ks = std::min(ks, k * ks / kn);
+        return l;
+      };
+      sys_.set_law(soften(law));
+      sys_.set_wall_law(soften(wall_law));
       if (sys_.size() > 0) sys_.set_time_step(sys_.auto_time_step(safety));
     };
     with_stiffness(packing_stiffness);

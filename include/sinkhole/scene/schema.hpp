@@ -76,7 +76,8 @@ inline Schema scene_schema() {
   // ---- contact (Table 5.1) ----
   s.push_back(quantity_key("contact.normal_stiffness", dims::stiffness, "1e8 N/m", "linear normal stiffness kn (grains and walls)", 0, inf, false));
   s.push_back(quantity_key("contact.shear_stiffness", dims::stiffness, "1e8 N/m", "linear tangential stiffness ks", 0, inf, false));
-  s.push_back(number_key("contact.friction", "0.5", "Coulomb friction coefficient (grains and walls)", 0, 10));
+  s.push_back(number_key("contact.friction", "0.5", "Coulomb friction coefficient (grains, and walls unless contact.wall_friction is set)", 0, 10));
+  s.push_back(number_key("contact.wall_friction", "0.5", "Coulomb friction coefficient of grain-wall contacts (Table 5.1's wall friction); unset: contact.friction", 0, 10));
   s.push_back(number_key("contact.local_damping", "0.1", "PFC local damping alpha (Table 5.1)", 0, 1, true, false));
   s.push_back(number_key("contact.time_step_safety", "0.2", "dt = safety sqrt(m_min / k_max) (preset)", 0, 1, false, true));
   s.push_back(quantity_key("contact.skin", dims::length, "0 m", "Verlet skin; 0 = 0.1 d (preset)", 0, inf));
